@@ -1,0 +1,77 @@
+cmake_minimum_required(VERSION 3.22)
+project(hfvc VERSION 0.1.0 LANGUAGES CXX
+  DESCRIPTION "Hybrid force-velocity control (Hou & Mason, ICRA 2019)")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HFVC_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(HFVC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(HFVC_BUILD_APPS "Build the hfvc and hfvc_controller programs" ON)
+option(HFVC_BUILD_CONTROLLER "Build the real-time controller and drivers" ON)
+option(HFVC_BUILD_SIM "Build the simulated cell (MuJoCo) and emulators" ON)
+option(HFVC_BUILD_EXAMPLES "Build the example programs" ON)
+option(HFVC_WITH_IPOPT "Build the Ipopt back end of Algorithm 2" ON)
+option(HFVC_WITH_NLOPT "Build the NLopt offline polish of Algorithm 1" ON)
+option(HFVC_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+option(HFVC_CHECK_RUNTIME_MALLOC "Define EIGEN_RUNTIME_NO_MALLOC in tests" ON)
+option(HFVC_STRICT "Treat warnings as errors" OFF)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(HfvcWarnings)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+
+# ---- The header-mostly core: Eigen only -------------------------------------------------------
+add_library(hfvc INTERFACE)
+add_library(hfvc::hfvc ALIAS hfvc)
+target_include_directories(hfvc INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(hfvc INTERFACE Eigen3::Eigen)
+target_compile_features(hfvc INTERFACE cxx_std_17)
+install(TARGETS hfvc EXPORT hfvc-targets)
+install(DIRECTORY include/hfvc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+set(HFVC_EXPORTED_COMPONENTS "")
+add_subdirectory(src)
+if(HFVC_BUILD_CONTROLLER AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/controller/CMakeLists.txt)
+  add_subdirectory(controller)
+endif()
+if(HFVC_BUILD_SIM AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sim/CMakeLists.txt)
+  add_subdirectory(sim)
+endif()
+if(HFVC_BUILD_EXAMPLES AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/examples/CMakeLists.txt)
+  add_subdirectory(examples)
+endif()
+if(HFVC_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(HFVC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()
+if(HFVC_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
+
+# ---- Packaging: find_package(hfvc) -------------------------------------------------------------
+install(EXPORT hfvc-targets NAMESPACE hfvc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hfvc)
+configure_package_config_file(cmake/hfvc-config.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/hfvc-config.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hfvc)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/hfvc-config-version.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hfvc-config.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/hfvc-config-version.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hfvc)
+install(FILES package.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/hfvc)
+install(DIRECTORY examples/problems DESTINATION ${CMAKE_INSTALL_DATADIR}/hfvc)

@@ -1,0 +1,16 @@
+find_package(benchmark REQUIRED)
+# hfvc_add_benchmark(name SOURCES ... LIBS ...)
+function(hfvc_add_benchmark name)
+  cmake_parse_arguments(B "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${B_SOURCES})
+  target_link_libraries(${name} PRIVATE benchmark::benchmark hfvc::hfvc ${B_LIBS})
+  target_compile_definitions(${name} PRIVATE
+    HFVC_PROBLEMS_DIR="${PROJECT_SOURCE_DIR}/examples/problems")
+  hfvc_set_warnings(${name})
+endfunction()
+
+foreach(area core control abb ati)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()

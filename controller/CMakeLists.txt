@@ -1,0 +1,8 @@
+# The real-time controller: control law and safety (control/), ABB EGM and RWS (abb/),
+# ATI Mini-40 over Net F/T RDT and NETCANOEM (ati/). Each is its own target hfvc::<part>.
+foreach(part control abb ati)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()
+set(HFVC_EXPORTED_COMPONENTS ${HFVC_EXPORTED_COMPONENTS} PARENT_SCOPE)
