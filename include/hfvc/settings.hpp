@@ -27,7 +27,9 @@ struct Settings {
   int num_samples = 500;       ///< N_s, the number of random candidate C (paper: 500)
   std::uint64_t seed = 0;      ///< the sampler is re-seeded with this at every solve
   int num_refined = 4;         ///< how many of the best samples are refined
-  int refine_iterations = 60;  ///< projected-gradient iterations per refined sample
+  int refine_iterations = 30;  ///< most projected-gradient iterations per refined sample
+  /// A refinement stops when sum_i ||U^T c_i|| grows by less than this, relative.
+  double refine_tolerance = 1e-9;
   /// Rank decisions: a pivot of the row-normalized matrix counts when |R_ii| > rank_tolerance *
   /// max(1, |R_00|). Rows are scaled to unit length first, so the decision does not depend on the
   /// units of a constraint.

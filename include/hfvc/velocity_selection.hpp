@@ -1,0 +1,110 @@
+/// @file
+/// @brief Algorithm 1 of Hou & Mason (ICRA 2019, section IV-A): velocity-controlled dimensions,
+/// directions and magnitudes.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+
+#include "hfvc/action.hpp"
+#include "hfvc/detail/pivoted_qr.hpp"
+#include "hfvc/detail/polar.hpp"
+#include "hfvc/detail/random.hpp"
+#include "hfvc/dimensions.hpp"
+#include "hfvc/problem.hpp"
+#include "hfvc/settings.hpp"
+#include "hfvc/status.hpp"
+
+namespace hfvc {
+
+/// Algorithm 1: choose C = [0, R_a(n_af:, :)] so that Sol(N & C) = Sol(N & G) (eq. 11).
+///
+/// Steps, with U an orthonormal basis of null(N):
+/// 1. n_av = rank([N; G]) - rank(N) (eq. 10); v* the minimum-norm solution of [N; G] v = [0; b_G]
+///    (none: the goal contradicts N, Status::kInfeasibleVelocity).
+/// 2. B_c (eq. 13): an orthonormal basis of the directions in rowspace([N; G]) with zero
+///    unactuated part; with M = U^T B_c, C exists iff rank(M) = n_av (eq. 14).
+/// 3. N_s samples C = normalize_rows((B_c K)^T), K uniform in [-1, 1]^(n_c x n_av), scored by the
+///    eq. 15 cost sum_{i != j} |c_i . c_j| - sum_i ||U^T c_i|| (lower is better).
+/// 4. Past the paper (VelocityMethod::kSamplingRefined): the best samples (and, for continuity, the
+///    previous action's directions projected into B_c) are refined on the set of orthonormal K,
+///    where the coupling term vanishes: sum_i ||M k_i|| is convex, so the projected-gradient step
+///    K <- polar(grad) (the orthonormal matrix nearest the gradient) never decreases it. Moving off
+///    orthonormality costs 2 per unit of |c_i . c_j| and gains at most ||M|| <= 1, so these are
+///    local minima of eq. 15 too. The true eq. 15 cost decides between sample and refinement.
+/// 5. R_a (eq. 16): the last n_av rows are C's actuated part, the first n_af rows an orthonormal
+///    basis of their orthogonal complement; w_av = C v*.
+///
+/// Rank decisions (documented tolerance): rows are scaled to unit length, then a pivoted QR counts
+/// a pivot when its remaining column norm exceeds Settings::rank_tolerance.
+/// Real-time safe after construction: no allocation, no throw.
+class VelocitySelection {
+ public:
+  /// Most candidates refined per solve (Settings::num_refined is clamped to this).
+  static constexpr int kMaxCandidates = 16;
+
+  explicit VelocitySelection(const Dimensions& dims);
+
+  /// Runs Algorithm 1 on @p problem (of the constructor's dimensions) into @p action: n_av, n_af,
+  /// R_a, w_av, v_star, cost and info.{samples, refine_iterations, velocity_residual}.
+  /// @param previous optional previous action; directions close to its R_a are preferred.
+  Status solve(const Problem& problem, const Settings& settings, Action& action,
+               const Action* previous) noexcept;
+
+ private:
+  using Index = Eigen::Index;
+
+  struct Candidate {
+    double cost;
+    Eigen::MatrixXd K;  // n_c x n_av, unit columns
+  };
+
+  double sample_cost(const Eigen::MatrixXd& K) const noexcept;
+  void draw_samples(std::uint64_t seed, int samples, int capacity) noexcept;
+  int refine(Eigen::MatrixXd& K, double& cost, const Settings& settings) noexcept;
+  bool valid(const Eigen::MatrixXd& K) noexcept;
+  double similarity(const Eigen::MatrixXd& K) noexcept;
+  void keep(const Eigen::MatrixXd& K, double cost, int capacity) noexcept;
+  void build_action(const Eigen::MatrixXd& K, const Action* previous, Action& action) noexcept;
+
+  Dimensions dims_;
+  Index n_c_ = 0, n_av_ = 0, n_null_ = 0;  // sizes of the current solve
+  double rank_tol_ = 0;
+  Eigen::MatrixXd NGt_;      // [N; G]^T with unit columns, n x (n_lambda + n_G)
+  Eigen::VectorXd rhs_;      // scaled [0; b_G]
+  detail::PivotedQR qr_N_, qr_NG_, qr_Za_, qr_small_;
+  Eigen::MatrixXd U_;        // null(N), n x n_null
+  Eigen::MatrixXd Z_;        // null([N; G]), n x n_z
+  Eigen::MatrixXd B_c_;      // actuated part of B_c, n_a x n_c
+  Eigen::MatrixXd M_;        // U_a^T B_c, n_null x n_c
+  Eigen::MatrixXd MK_;       // M K, n_null x n_av
+  Eigen::MatrixXd K_, trial_, grad_, prev_K_;  // n_a x n_a buffers (n_c x n_av used)
+  Eigen::VectorXd y_;        // n
+  Eigen::VectorXd sample_;   // one raw draw, n_c x n_av contiguous
+  Eigen::VectorXd M_rows_;   // M row-major, contiguous
+  Eigen::MatrixXd C_a_;      // n_a x n_av, velocity directions as columns
+  Eigen::MatrixXd R_f_;      // n_a x n_af, force directions as columns
+  std::array<Candidate, kMaxCandidates + 1> candidates_;
+  int num_candidates_ = 0;
+  std::array<int, kMaxActuated> match_{};
+  detail::PolarFactor polar_;
+  detail::Random random_;
+};
+
+/// The eq. 15 cost of unit velocity directions: sum_{i != j} |c_i . c_j| - sum_i ||U^T c_i||.
+/// @param C rows c_i (unit length), @param U orthonormal basis of null(N) as columns.
+template <typename MC, typename MU>
+double velocity_cost(const Eigen::MatrixBase<MC>& C, const Eigen::MatrixBase<MU>& U) {
+  double cost = 0;
+  for (Eigen::Index i = 0; i < C.rows(); ++i) {
+    for (Eigen::Index j = 0; j < C.rows(); ++j)
+      if (i != j) cost += std::abs(C.row(i).dot(C.row(j)));
+    cost -= (U.transpose() * C.row(i).transpose()).norm();
+  }
+  return cost;
+}
+
+}  // namespace hfvc
+
+#include "hfvc/velocity_selection.hxx"

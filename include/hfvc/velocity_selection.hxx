@@ -1,0 +1,385 @@
+/// @file
+/// @brief Implementation of Algorithm 1 (see velocity_selection.hpp).
+#pragma once
+
+#include <cmath>
+#include <limits>
+
+namespace hfvc {
+
+inline VelocitySelection::VelocitySelection(const Dimensions& dims) : dims_(dims) {
+  const Index n = dims.n(), na = dims.n_a, nl = dims.n_lambda, ng = dims.n_G;
+  NGt_.resize(n, nl + ng);
+  rhs_.resize(nl + ng);
+  qr_N_ = detail::PivotedQR(n, std::max<Index>(nl, 1));
+  qr_NG_ = detail::PivotedQR(n, std::max<Index>(nl + ng, 1));
+  qr_Za_ = detail::PivotedQR(na, n);
+  qr_small_ = detail::PivotedQR(std::max(n, na), na);
+  U_.resize(n, n);
+  Z_.resize(n, n);
+  B_c_.resize(na, na);
+  M_.resize(n, na);
+  MK_.resize(n, na);
+  K_.resize(na, na);
+  trial_.resize(na, na);
+  grad_.resize(na, na);
+  prev_K_.resize(na, na);
+  y_.resize(n);
+  C_a_.resize(na, na);
+  R_f_.resize(na, na);
+  sample_.resize(na * na);
+  M_rows_.resize(n * na);
+  for (auto& c : candidates_) c.K.resize(na, na);
+  polar_ = detail::PolarFactor(na);
+}
+
+inline double VelocitySelection::sample_cost(const Eigen::MatrixXd& K) const noexcept {
+  // Hand-written loops: this runs N_s times per solve on tiny matrices.
+  double cost = 0;
+  for (Index i = 0; i < n_av_; ++i) {
+    double sq = 0;
+    for (Index r = 0; r < n_null_; ++r) {
+      double s = 0;
+      for (Index c = 0; c < n_c_; ++c) s += M_(r, c) * K(c, i);
+      sq += s * s;
+    }
+    cost -= std::sqrt(sq);
+    for (Index j = i + 1; j < n_av_; ++j) {
+      double dot = 0;
+      for (Index c = 0; c < n_c_; ++c) dot += K(c, i) * K(c, j);
+      cost += 2.0 * std::abs(dot);
+    }
+  }
+  return cost;
+}
+
+inline int VelocitySelection::refine(Eigen::MatrixXd& K, double& cost,
+                                     const Settings& settings) noexcept {
+  // Maximize f(K) = sum_i ||M k_i|| over orthonormal K by the minorize-maximize step
+  // K <- polar(grad f(K)): f is convex, so f(K') >= f(K) + <grad f(K), K' - K> >= f(K).
+  // Orthonormal directions make the coupling term of eq. 15 vanish; the sample is kept when the
+  // refined directions are not better.
+  auto k = K.topLeftCorner(n_c_, n_av_);
+  auto t = trial_.topLeftCorner(n_c_, n_av_);
+  auto g = grad_.topLeftCorner(n_c_, n_av_);
+  auto mk = MK_.topLeftCorner(n_null_, n_av_);
+  const auto M = M_.topLeftCorner(n_null_, n_c_);
+  polar_.compute(k, t);
+  double f = -1.0;
+  int iterations = 0;
+  for (; iterations < settings.refine_iterations; ++iterations) {
+    mk.noalias() = M * t;
+    double f_new = 0;
+    for (Index i = 0; i < n_av_; ++i) {
+      const double norm = mk.col(i).norm();
+      f_new += norm;
+      if (norm > 0) mk.col(i) /= norm;
+    }
+    if (f_new - f <= settings.refine_tolerance * std::max(1.0, f_new)) break;
+    f = f_new;
+    g.noalias() = M.transpose() * mk;
+    polar_.compute(g, t);
+  }
+  const double refined_cost = sample_cost(trial_);
+  if (refined_cost < cost) {
+    k = t;
+    cost = refined_cost;
+  }
+  return iterations;
+}
+
+inline bool VelocitySelection::valid(const Eigen::MatrixXd& K) noexcept {
+  // rank([N; C]) = rank([N; G])  <=>  U^T C^T = M K has full column rank n_av.
+  auto mk = MK_.topLeftCorner(n_null_, n_av_);
+  mk.noalias() = M_.topLeftCorner(n_null_, n_c_) * K.topLeftCorner(n_c_, n_av_);
+  qr_small_.compute(mk, rank_tol_);
+  return qr_small_.rank() == n_av_;
+}
+
+inline double VelocitySelection::similarity(const Eigen::MatrixXd& K) noexcept {
+  // Greedy matching of directions by |k_i . k_prev_j|; the sum of the matched |dots|.
+  double total = 0;
+  std::array<bool, kMaxActuated> used{};
+  for (Index j = 0; j < n_av_; ++j) {
+    double best = -1;
+    int arg = 0;
+    for (Index i = 0; i < n_av_; ++i) {
+      if (used[i]) continue;
+      const double d = std::abs(K.col(i).head(n_c_).dot(prev_K_.col(j).head(n_c_)));
+      if (d > best) {
+        best = d;
+        arg = static_cast<int>(i);
+      }
+    }
+    used[arg] = true;
+    match_[j] = arg;
+    total += best;
+  }
+  return total;
+}
+
+inline void VelocitySelection::keep(const Eigen::MatrixXd& K, double cost, int capacity) noexcept {
+  if (num_candidates_ == capacity && cost >= candidates_[num_candidates_ - 1].cost) return;
+  int pos = num_candidates_ < capacity ? num_candidates_++ : num_candidates_ - 1;
+  while (pos > 0 && candidates_[pos - 1].cost > cost) {
+    candidates_[pos].cost = candidates_[pos - 1].cost;
+    candidates_[pos].K.topLeftCorner(n_c_, n_av_) = candidates_[pos - 1].K.topLeftCorner(n_c_, n_av_);
+    --pos;
+  }
+  candidates_[pos].cost = cost;
+  candidates_[pos].K.topLeftCorner(n_c_, n_av_) = K.topLeftCorner(n_c_, n_av_);
+}
+
+namespace detail {
+/// Algorithm 1's samples for compile-time n_c and n_av (NC, NAV > 0) or run-time ones (0):
+/// the inner loops unroll, which matters because this runs N_s times per solve.
+template <int NC, int NAV>
+struct SampleKernel {
+  template <typename Keep>
+  static void run(Random& state, const double* m, double* k, Eigen::Index nc_runtime,
+                  Eigen::Index nav_runtime, Eigen::Index nn, int samples, Keep&& keep) noexcept {
+    const Eigen::Index nc = NC > 0 ? NC : nc_runtime;
+    const Eigen::Index nav = NAV > 0 ? NAV : nav_runtime;
+    Random random = state;  // a local copy stays in registers
+    const Eigen::Index len = nc * nav;
+    double inv[kMaxActuated];
+    double worst = std::numeric_limits<double>::infinity();
+    for (int s = 0; s < samples; ++s) {
+      for (Eigen::Index i = 0; i + 1 < len; i += 2) random.symmetric_pair(k[i], k[i + 1]);
+      if (len % 2) k[len - 1] = random.symmetric();
+      double cost = 0;
+      for (Eigen::Index i = 0; i < nav; ++i) {
+        const double* ki = k + i * nc;
+        double sq = 0;
+        for (Eigen::Index c = 0; c < nc; ++c) sq += ki[c] * ki[c];
+        double mk2 = 0;
+        for (Eigen::Index r = 0; r < nn; ++r) {
+          const double* mr = m + r * nc;
+          double dot = 0;
+          for (Eigen::Index c = 0; c < nc; ++c) dot += mr[c] * ki[c];
+          mk2 += dot * dot;
+        }
+        inv[i] = 1.0 / std::sqrt(sq);
+        cost -= std::sqrt(mk2) * inv[i];
+      }
+      for (Eigen::Index i = 0; i < nav; ++i)
+        for (Eigen::Index j = i + 1; j < nav; ++j) {
+          const double* ki = k + i * nc;
+          const double* kj = k + j * nc;
+          double dot = 0;
+          for (Eigen::Index c = 0; c < nc; ++c) dot += ki[c] * kj[c];
+          cost += 2.0 * std::abs(dot) * inv[i] * inv[j];
+        }
+      if (cost < worst) worst = keep(k, inv, cost);  // also rejects NaN from an all-zero draw
+    }
+    state = random;
+  }
+};
+}  // namespace detail
+
+inline void VelocitySelection::draw_samples(std::uint64_t seed, int samples,
+                                            int capacity) noexcept {
+  // The hot loop of Algorithm 1: raw contiguous buffers. The eq. 15 cost of the normalized
+  // columns comes from the raw draw: ||M k_i|| / ||k_i|| and |k_i . k_j| / (||k_i|| ||k_j||).
+  const Index nc = n_c_, nav = n_av_, nn = n_null_;
+  double* m = M_rows_.data();
+  for (Index r = 0; r < nn; ++r)
+    for (Index c = 0; c < nc; ++c) m[r * nc + c] = M_(r, c);
+  random_.reseed(seed);
+  auto keep_sample = [&](const double* k, const double* inv, double cost) noexcept {
+    for (Index i = 0; i < nav; ++i)
+      for (Index c = 0; c < nc; ++c) K_(c, i) = k[i * nc + c] * inv[i];
+    keep(K_, cost, capacity);
+    return num_candidates_ == capacity ? candidates_[num_candidates_ - 1].cost
+                                       : std::numeric_limits<double>::infinity();
+  };
+  double* k = sample_.data();
+  // The common shapes (n_c <= 6, n_av <= 3) get unrolled kernels.
+  const Index shape = nc <= 6 && nav <= 3 ? nc * 4 + nav : 0;
+  switch (shape) {
+#define HFVC_SAMPLE_CASE(NC, NAV)                                                      \
+  case NC * 4 + NAV:                                                                   \
+    detail::SampleKernel<NC, NAV>::run(random_, m, k, nc, nav, nn, samples, keep_sample); \
+    break;
+    HFVC_SAMPLE_CASE(1, 1)
+    HFVC_SAMPLE_CASE(2, 1)
+    HFVC_SAMPLE_CASE(2, 2)
+    HFVC_SAMPLE_CASE(3, 1)
+    HFVC_SAMPLE_CASE(3, 2)
+    HFVC_SAMPLE_CASE(3, 3)
+    HFVC_SAMPLE_CASE(4, 1)
+    HFVC_SAMPLE_CASE(4, 2)
+    HFVC_SAMPLE_CASE(4, 3)
+    HFVC_SAMPLE_CASE(5, 1)
+    HFVC_SAMPLE_CASE(5, 2)
+    HFVC_SAMPLE_CASE(5, 3)
+    HFVC_SAMPLE_CASE(6, 1)
+    HFVC_SAMPLE_CASE(6, 2)
+    HFVC_SAMPLE_CASE(6, 3)
+#undef HFVC_SAMPLE_CASE
+    default:
+      detail::SampleKernel<0, 0>::run(random_, m, k, nc, nav, nn, samples, keep_sample);
+  }
+}
+
+inline Status VelocitySelection::solve(const Problem& p, const Settings& settings, Action& action,
+                                       const Action* previous) noexcept {
+  const Index n = dims_.n(), nu = dims_.n_u, na = dims_.n_a, nl = dims_.n_lambda;
+  const Index ng = dims_.n_G;
+  rank_tol_ = settings.rank_tolerance;
+  action.info.samples = 0;
+  action.info.refine_iterations = 0;
+
+  // 1. [N; G]^T with unit columns; rank(N), rank([N; G]); v*.
+  double rhs_max = 0;
+  for (Index i = 0; i < nl + ng; ++i) {
+    auto row = i < nl ? p.N_all.row(i) : p.G.row(i - nl);
+    const double norm = row.norm();
+    const double s = norm > 0 ? 1.0 / norm : 1.0;  // a zero row keeps its goal value
+    NGt_.col(i) = row.transpose() * s;
+    rhs_(i) = i < nl ? 0.0 : p.b_G(i - nl) * s;
+    rhs_max = std::max(rhs_max, std::abs(rhs_(i)));
+  }
+  qr_N_.compute(NGt_.leftCols(nl), rank_tol_);
+  qr_NG_.compute(NGt_, rank_tol_);
+  const Index r_N = nl > 0 ? qr_N_.rank() : 0;
+  const Index r_NG = nl + ng > 0 ? qr_NG_.rank() : 0;
+  n_null_ = n - r_N;
+  action.n_av = static_cast<int>(std::max<Index>(0, r_NG - r_N));
+  action.n_af = static_cast<int>(na - action.n_av);
+  n_av_ = action.n_av;
+
+  auto y = y_.head(n);
+  y.setZero();
+  for (Index k = 0; k < r_NG; ++k) y(k) = rhs_(qr_NG_.perm(k));
+  qr_NG_.solve_r11_transpose(y.head(r_NG));
+  qr_NG_.apply_q(y);
+  action.v_star = y;
+  double scaled_residual = 0, residual = 0;
+  for (Index i = 0; i < nl + ng; ++i) {
+    const double ri = NGt_.col(i).dot(y) - rhs_(i);
+    scaled_residual = std::max(scaled_residual, std::abs(ri));
+    const double gi = i < nl ? p.N_all.row(i).dot(y) : p.G.row(i - nl).dot(y) - p.b_G(i - nl);
+    residual = std::max(residual, std::abs(gi));
+  }
+  action.info.velocity_residual = residual;
+  if (!(scaled_residual <= 1e-8 * std::max(1.0, rhs_max))) return Status::kInfeasibleVelocity;
+  if (action.n_av > na) return Status::kInfeasibleVelocity;
+
+  if (n_av_ == 0) {
+    action.R_a.setIdentity(na, na);
+    action.w_av.resize(0);
+    action.cost = 0;
+    if (previous && previous->n_av == 0 && previous->R_a.rows() == na) action.R_a = previous->R_a;
+    return Status::kSolved;
+  }
+
+  // 2. null(N), null([N; G]), B_c (eq. 13) and M = U^T B_c; eq. 14.
+  qr_N_.q_columns(r_N, U_.topLeftCorner(n, n_null_));
+  const Index n_z = n - r_NG;
+  qr_NG_.q_columns(r_NG, Z_.topLeftCorner(n, n_z));
+  qr_Za_.compute(Z_.block(nu, 0, na, n_z), rank_tol_);
+  n_c_ = na - qr_Za_.rank();
+  if (n_c_ < n_av_) return Status::kInfeasibleVelocity;
+  qr_Za_.q_columns(qr_Za_.rank(), B_c_.topLeftCorner(na, n_c_));
+  M_.topLeftCorner(n_null_, n_c_).noalias() =
+      U_.block(nu, 0, na, n_null_).transpose() * B_c_.topLeftCorner(na, n_c_);
+  qr_small_.compute(M_.topLeftCorner(n_null_, n_c_), rank_tol_);
+  if (qr_small_.rank() < n_av_) return Status::kInfeasibleVelocity;
+
+  // 3. Sampling with the eq. 15 cost.
+  const bool refined = settings.velocity_method == VelocityMethod::kSamplingRefined;
+  const int capacity = refined ? std::clamp(settings.num_refined, 1, kMaxCandidates) : 1;
+  num_candidates_ = 0;
+  const int samples = std::max(1, settings.num_samples);
+  draw_samples(settings.seed, samples, capacity);
+  action.info.samples = samples;
+
+  // The previous directions, projected into B_c, as one more candidate.
+  const bool continuity = previous && previous->n_av == n_av_ && previous->R_a.rows() == na &&
+                          previous->n_a() == na;
+  if (continuity) {
+    for (Index i = 0; i < n_av_; ++i) {
+      prev_K_.col(i).head(n_c_).noalias() = B_c_.topLeftCorner(na, n_c_).transpose() *
+                                            previous->R_a.row(previous->n_af + i).transpose();
+      const double norm = prev_K_.col(i).head(n_c_).norm();
+      if (norm > 0) prev_K_.col(i).head(n_c_) /= norm;
+    }
+    if (refined) {
+      candidates_[num_candidates_].K.topLeftCorner(n_c_, n_av_) = prev_K_.topLeftCorner(n_c_, n_av_);
+      candidates_[num_candidates_].cost = sample_cost(prev_K_);
+      ++num_candidates_;
+    }
+  }
+
+  // 4. Refinement.
+  if (refined)
+    for (int c = 0; c < num_candidates_; ++c)
+      action.info.refine_iterations += refine(candidates_[c].K, candidates_[c].cost, settings);
+
+  int best = -1;
+  for (int c = 0; c < num_candidates_; ++c)
+    if (valid(candidates_[c].K) && (best < 0 || candidates_[c].cost < candidates_[best].cost))
+      best = c;
+  if (best < 0) return Status::kNumericalFailure;
+  if (continuity) {
+    const double limit = candidates_[best].cost +
+                         settings.continuity_cost_tolerance * std::max(1.0, std::abs(candidates_[best].cost));
+    double best_similarity = similarity(candidates_[best].K);
+    for (int c = 0; c < num_candidates_; ++c) {
+      if (c == best || candidates_[c].cost > limit || !valid(candidates_[c].K)) continue;
+      const double sim = similarity(candidates_[c].K);
+      if (sim > best_similarity) {
+        best_similarity = sim;
+        best = c;
+      }
+    }
+    // Order and signs follow the previous directions.
+    similarity(candidates_[best].K);
+    for (Index j = 0; j < n_av_; ++j) {
+      trial_.col(j).head(n_c_) = candidates_[best].K.col(match_[j]).head(n_c_);
+      if (trial_.col(j).head(n_c_).dot(prev_K_.col(j).head(n_c_)) < 0) trial_.col(j).head(n_c_) *= -1.0;
+    }
+    candidates_[best].K.topLeftCorner(n_c_, n_av_) = trial_.topLeftCorner(n_c_, n_av_);
+  }
+  action.cost = candidates_[best].cost;
+  build_action(candidates_[best].K, continuity ? previous : nullptr, action);
+  return Status::kSolved;
+}
+
+inline void VelocitySelection::build_action(const Eigen::MatrixXd& K, const Action* previous,
+                                            Action& action) noexcept {
+  const Index na = dims_.n_a, n_af = na - n_av_;
+  auto c_a = C_a_.topLeftCorner(na, n_av_);
+  c_a.noalias() = B_c_.topLeftCorner(na, n_c_) * K.topLeftCorner(n_c_, n_av_);
+  for (Index i = 0; i < n_av_; ++i) c_a.col(i).normalize();
+
+  // Force rows: an orthonormal basis of the complement of span(C_a) (eq. 16).
+  qr_small_.compute(c_a, 0.0);
+  auto r_f = R_f_.topLeftCorner(na, n_af);
+  qr_small_.q_columns(n_av_, r_f);
+  if (previous && previous->n_af == n_af && n_af > 0) {
+    // Continuity: the previous force rows projected onto the new complement, orthonormalized in
+    // order (Gram-Schmidt); kept only when none degenerates.
+    auto basis = trial_.topLeftCorner(na, n_af);
+    bool ok = true;
+    for (Index j = 0; j < n_af && ok; ++j) {
+      auto b = basis.col(j);
+      auto coeff = y_.head(n_af);  // v* is already in the action; y_ is free
+      coeff.noalias() = r_f.transpose() * previous->R_a.row(j).transpose();
+      b.noalias() = r_f * coeff;
+      for (Index i = 0; i < j; ++i) b -= basis.col(i).dot(b) * basis.col(i);
+      const double norm = b.norm();
+      ok = norm > 0.5;
+      if (ok) b /= norm;
+    }
+    if (ok) r_f = basis;
+  }
+  action.R_a.resize(na, na);
+  action.R_a.topRows(n_af) = r_f.transpose();
+  action.R_a.bottomRows(n_av_) = c_a.transpose();
+  action.w_av.resize(n_av_);
+  action.w_av.noalias() = c_a.transpose() * action.v_star.tail(na);
+}
+
+}  // namespace hfvc
