@@ -15,8 +15,15 @@ function(hfvc_add_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
 endfunction()
 
-# One folder per area; each has its own CMakeLists.txt.
-foreach(area core io crosscheck model ati abb control cell package)
+# One folder per area; each has its own CMakeLists.txt. Areas of optional parts follow their option.
+set(areas core io crosscheck model package)
+if(HFVC_BUILD_CONTROLLER)
+  list(APPEND areas ati abb control)
+endif()
+if(HFVC_BUILD_SIM AND HFVC_BUILD_CONTROLLER)
+  list(APPEND areas cell)
+endif()
+foreach(area ${areas})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
