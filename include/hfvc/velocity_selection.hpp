@@ -11,6 +11,7 @@
 #include "hfvc/detail/pivoted_qr.hpp"
 #include "hfvc/detail/polar.hpp"
 #include "hfvc/detail/random.hpp"
+#include "hfvc/detail/symmetric_eigen.hpp"
 #include "hfvc/dimensions.hpp"
 #include "hfvc/problem.hpp"
 #include "hfvc/settings.hpp"
@@ -21,8 +22,9 @@ namespace hfvc {
 /// Algorithm 1: choose C = [0, R_a(n_af:, :)] so that Sol(N & C) = Sol(N & G) (eq. 11).
 ///
 /// Steps, with U an orthonormal basis of null(N):
-/// 1. n_av = rank([N; G]) - rank(N) (eq. 10); v* the minimum-norm solution of [N; G] v = [0; b_G]
-///    (none: the goal contradicts N, Status::kInfeasibleVelocity).
+/// 1. n_av = rank([N; G]) - rank(N) = rank(G U) (eq. 10); v* the minimum-norm solution of
+///    [N; G] v = [0; b_G], i.e. U y* with y* that of (G U) y = b_G (none: the goal contradicts N,
+///    Status::kInfeasibleVelocity).
 /// 2. B_c (eq. 13): an orthonormal basis of the directions in rowspace([N; G]) with zero
 ///    unactuated part; with M = U^T B_c, C exists iff rank(M) = n_av (eq. 14).
 /// 3. N_s samples C = normalize_rows((B_c K)^T), K uniform in [-1, 1]^(n_c x n_av), scored by the
@@ -36,8 +38,9 @@ namespace hfvc {
 /// 5. R_a (eq. 16): the last n_av rows are C's actuated part, the first n_af rows an orthonormal
 ///    basis of their orthogonal complement; w_av = C v*.
 ///
-/// Rank decisions (documented tolerance): rows are scaled to unit length, then a pivoted QR counts
-/// a pivot when its remaining column norm exceeds Settings::rank_tolerance.
+/// Rank decisions (documented tolerance): rows of N and of G are scaled to unit length, then a
+/// pivoted QR counts a pivot when its remaining column norm exceeds Settings::rank_tolerance; the
+/// decisions therefore do not depend on the units or scale of a constraint.
 /// Real-time safe after construction: no allocation, no throw.
 class VelocitySelection {
  public:
@@ -61,6 +64,7 @@ class VelocitySelection {
   };
 
   double sample_cost(const Eigen::MatrixXd& K) const noexcept;
+  void align_basis() noexcept;
   void draw_samples(std::uint64_t seed, int samples, int capacity) noexcept;
   int refine(Eigen::MatrixXd& K, double& cost, const Settings& settings) noexcept;
   bool valid(const Eigen::MatrixXd& K) noexcept;
@@ -71,9 +75,10 @@ class VelocitySelection {
   Dimensions dims_;
   Index n_c_ = 0, n_av_ = 0, n_null_ = 0;  // sizes of the current solve
   double rank_tol_ = 0;
-  Eigen::MatrixXd NGt_;      // [N; G]^T with unit columns, n x (n_lambda + n_G)
-  Eigen::VectorXd rhs_;      // scaled [0; b_G]
-  detail::PivotedQR qr_N_, qr_NG_, qr_Za_, qr_small_;
+  Eigen::MatrixXd NGt_;      // N^T with unit columns, n x n_lambda
+  Eigen::MatrixXd GUt_;      // (G U)^T with G's rows scaled to unit length, n_null x n_G
+  Eigen::VectorXd rhs_;      // b_G scaled like G's rows
+  detail::PivotedQR qr_N_, qr_GU_, qr_Za_, qr_small_;
   Eigen::MatrixXd U_;        // null(N), n x n_null
   Eigen::MatrixXd Z_;        // null([N; G]), n x n_z
   Eigen::MatrixXd B_c_;      // actuated part of B_c, n_a x n_c
@@ -82,7 +87,7 @@ class VelocitySelection {
   Eigen::MatrixXd K_, trial_, grad_, prev_K_;  // n_a x n_a buffers (n_c x n_av used)
   Eigen::VectorXd y_;        // n
   Eigen::VectorXd sample_;   // one raw draw, n_c x n_av contiguous
-  Eigen::VectorXd M_rows_;   // M row-major, contiguous
+  Eigen::VectorXd sigma_;    // singular values of M (n_av)
   Eigen::MatrixXd C_a_;      // n_a x n_av, velocity directions as columns
   Eigen::MatrixXd R_f_;      // n_a x n_af, force directions as columns
   std::array<Candidate, kMaxCandidates + 1> candidates_;

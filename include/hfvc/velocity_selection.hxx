@@ -9,10 +9,11 @@ namespace hfvc {
 
 inline VelocitySelection::VelocitySelection(const Dimensions& dims) : dims_(dims) {
   const Index n = dims.n(), na = dims.n_a, nl = dims.n_lambda, ng = dims.n_G;
-  NGt_.resize(n, nl + ng);
-  rhs_.resize(nl + ng);
+  NGt_.resize(n, nl);
+  GUt_.resize(n, ng);
+  rhs_.resize(ng);
   qr_N_ = detail::PivotedQR(n, std::max<Index>(nl, 1));
-  qr_NG_ = detail::PivotedQR(n, std::max<Index>(nl + ng, 1));
+  qr_GU_ = detail::PivotedQR(n, std::max<Index>(ng, 1));
   qr_Za_ = detail::PivotedQR(na, n);
   qr_small_ = detail::PivotedQR(std::max(n, na), na);
   U_.resize(n, n);
@@ -28,9 +29,37 @@ inline VelocitySelection::VelocitySelection(const Dimensions& dims) : dims_(dims
   C_a_.resize(na, na);
   R_f_.resize(na, na);
   sample_.resize(na * na);
-  M_rows_.resize(n * na);
+  sigma_.resize(na);
   for (auto& c : candidates_) c.K.resize(na, na);
   polar_ = detail::PolarFactor(na);
+}
+
+inline void VelocitySelection::align_basis() noexcept {
+  // B_c <- B_c V and M <- M V with V the eigenvectors of M^T M, largest first: M V = W [S 0], so
+  // a sample's ||M k|| needs only its first n_av coordinates. Any orthonormal basis of B_c's span
+  // is as good as another for eq. 13; this one makes the N_s evaluations cheap.
+  const Index na = dims_.n_a;
+  auto S = grad_.topLeftCorner(n_c_, n_c_);
+  auto V = trial_.topLeftCorner(n_c_, n_c_);
+  S.noalias() = M_.topLeftCorner(n_null_, n_c_).transpose() * M_.topLeftCorner(n_null_, n_c_);
+  V.setIdentity();
+  detail::jacobi_eigen(S, V);
+  for (Index i = 0; i < n_c_; ++i) {  // selection sort, largest eigenvalue first
+    Index best = i;
+    for (Index j = i + 1; j < n_c_; ++j)
+      if (S(j, j) > S(best, best)) best = j;
+    if (best != i) {
+      std::swap(S(i, i), S(best, best));
+      V.col(i).swap(V.col(best));
+    }
+  }
+  for (Index j = 0; j < n_av_; ++j) sigma_(j) = std::sqrt(std::max(S(j, j), 0.0));
+  auto tmp = C_a_.topLeftCorner(na, n_c_);
+  tmp.noalias() = B_c_.topLeftCorner(na, n_c_) * V;
+  B_c_.topLeftCorner(na, n_c_) = tmp;
+  auto m_tmp = MK_.topLeftCorner(n_null_, n_c_);
+  m_tmp.noalias() = M_.topLeftCorner(n_null_, n_c_) * V;
+  M_.topLeftCorner(n_null_, n_c_) = m_tmp;
 }
 
 inline double VelocitySelection::sample_cost(const Eigen::MatrixXd& K) const noexcept {
@@ -136,8 +165,8 @@ namespace detail {
 template <int NC, int NAV>
 struct SampleKernel {
   template <typename Keep>
-  static void run(Random& state, const double* m, double* k, Eigen::Index nc_runtime,
-                  Eigen::Index nav_runtime, Eigen::Index nn, int samples, Keep&& keep) noexcept {
+  static void run(Random& state, const double* sigma, double* k, Eigen::Index nc_runtime,
+                  Eigen::Index nav_runtime, int samples, Keep&& keep) noexcept {
     const Eigen::Index nc = NC > 0 ? NC : nc_runtime;
     const Eigen::Index nav = NAV > 0 ? NAV : nav_runtime;
     Random random = state;  // a local copy stays in registers
@@ -152,13 +181,8 @@ struct SampleKernel {
         const double* ki = k + i * nc;
         double sq = 0;
         for (Eigen::Index c = 0; c < nc; ++c) sq += ki[c] * ki[c];
-        double mk2 = 0;
-        for (Eigen::Index r = 0; r < nn; ++r) {
-          const double* mr = m + r * nc;
-          double dot = 0;
-          for (Eigen::Index c = 0; c < nc; ++c) dot += mr[c] * ki[c];
-          mk2 += dot * dot;
-        }
+        double mk2 = 0;  // ||M k_i||^2 with M = W [diag(sigma) 0] in the aligned basis
+        for (Eigen::Index j = 0; j < nav; ++j) mk2 += sigma[j] * sigma[j] * ki[j] * ki[j];
         inv[i] = 1.0 / std::sqrt(sq);
         cost -= std::sqrt(mk2) * inv[i];
       }
@@ -180,11 +204,10 @@ struct SampleKernel {
 inline void VelocitySelection::draw_samples(std::uint64_t seed, int samples,
                                             int capacity) noexcept {
   // The hot loop of Algorithm 1: raw contiguous buffers. The eq. 15 cost of the normalized
-  // columns comes from the raw draw: ||M k_i|| / ||k_i|| and |k_i . k_j| / (||k_i|| ||k_j||).
-  const Index nc = n_c_, nav = n_av_, nn = n_null_;
-  double* m = M_rows_.data();
-  for (Index r = 0; r < nn; ++r)
-    for (Index c = 0; c < nc; ++c) m[r * nc + c] = M_(r, c);
+  // columns comes from the raw draw: ||M k_i|| / ||k_i|| and |k_i . k_j| / (||k_i|| ||k_j||),
+  // with ||M k|| = ||diag(sigma) k(0:n_av)|| in the basis aligned with M's singular vectors.
+  const Index nc = n_c_, nav = n_av_;
+  const double* sigma = sigma_.data();
   random_.reseed(seed);
   auto keep_sample = [&](const double* k, const double* inv, double cost) noexcept {
     for (Index i = 0; i < nav; ++i)
@@ -199,7 +222,7 @@ inline void VelocitySelection::draw_samples(std::uint64_t seed, int samples,
   switch (shape) {
 #define HFVC_SAMPLE_CASE(NC, NAV)                                                      \
   case NC * 4 + NAV:                                                                   \
-    detail::SampleKernel<NC, NAV>::run(random_, m, k, nc, nav, nn, samples, keep_sample); \
+    detail::SampleKernel<NC, NAV>::run(random_, sigma, k, nc, nav, samples, keep_sample); \
     break;
     HFVC_SAMPLE_CASE(1, 1)
     HFVC_SAMPLE_CASE(2, 1)
@@ -218,7 +241,7 @@ inline void VelocitySelection::draw_samples(std::uint64_t seed, int samples,
     HFVC_SAMPLE_CASE(6, 3)
 #undef HFVC_SAMPLE_CASE
     default:
-      detail::SampleKernel<0, 0>::run(random_, m, k, nc, nav, nn, samples, keep_sample);
+      detail::SampleKernel<0, 0>::run(random_, sigma, k, nc, nav, samples, keep_sample);
   }
 }
 
@@ -230,38 +253,47 @@ inline Status VelocitySelection::solve(const Problem& p, const Settings& setting
   action.info.samples = 0;
   action.info.refine_iterations = 0;
 
-  // 1. [N; G]^T with unit columns; rank(N), rank([N; G]); v*.
-  double rhs_max = 0;
-  for (Index i = 0; i < nl + ng; ++i) {
-    auto row = i < nl ? p.N_all.row(i) : p.G.row(i - nl);
-    const double norm = row.norm();
-    const double s = norm > 0 ? 1.0 / norm : 1.0;  // a zero row keeps its goal value
-    NGt_.col(i) = row.transpose() * s;
-    rhs_(i) = i < nl ? 0.0 : p.b_G(i - nl) * s;
-    rhs_max = std::max(rhs_max, std::abs(rhs_(i)));
+  // 1. rank(N) and U = null(N) from N^T with unit columns. Every v with N v = 0 is v = U y, so
+  //    rank([N; G]) - rank(N) = rank(G U) (eq. 10), v* = U y* with y* the minimum-norm solution
+  //    of (G U) y = b_G, and null([N; G]) = U null(G U). G's rows are scaled to unit length.
+  for (Index i = 0; i < nl; ++i) {
+    const double norm = p.N_all.row(i).norm();
+    NGt_.col(i) = p.N_all.row(i).transpose() * (norm > 0 ? 1.0 / norm : 0.0);
   }
   qr_N_.compute(NGt_.leftCols(nl), rank_tol_);
-  qr_NG_.compute(NGt_, rank_tol_);
   const Index r_N = nl > 0 ? qr_N_.rank() : 0;
-  const Index r_NG = nl + ng > 0 ? qr_NG_.rank() : 0;
   n_null_ = n - r_N;
-  action.n_av = static_cast<int>(std::max<Index>(0, r_NG - r_N));
-  action.n_af = static_cast<int>(na - action.n_av);
-  n_av_ = action.n_av;
-
-  auto y = y_.head(n);
-  y.setZero();
-  for (Index k = 0; k < r_NG; ++k) y(k) = rhs_(qr_NG_.perm(k));
-  qr_NG_.solve_r11_transpose(y.head(r_NG));
-  qr_NG_.apply_q(y);
-  action.v_star = y;
-  double scaled_residual = 0, residual = 0;
-  for (Index i = 0; i < nl + ng; ++i) {
-    const double ri = NGt_.col(i).dot(y) - rhs_(i);
-    scaled_residual = std::max(scaled_residual, std::abs(ri));
-    const double gi = i < nl ? p.N_all.row(i).dot(y) : p.G.row(i - nl).dot(y) - p.b_G(i - nl);
-    residual = std::max(residual, std::abs(gi));
+  qr_N_.q_columns(r_N, U_.topLeftCorner(n, n_null_));
+  double rhs_max = 0;
+  auto GUt = GUt_.topLeftCorner(n_null_, ng);
+  for (Index i = 0; i < ng; ++i) {
+    const double norm = p.G.row(i).norm();
+    const double s = norm > 0 ? 1.0 / norm : 1.0;  // a zero row keeps its goal value
+    GUt.col(i).noalias() = U_.topLeftCorner(n, n_null_).transpose().lazyProduct(
+        p.G.row(i).transpose());
+    GUt.col(i) *= s;
+    rhs_(i) = p.b_G(i) * s;
+    rhs_max = std::max(rhs_max, std::abs(rhs_(i)));
   }
+  qr_GU_.compute(GUt, rank_tol_);
+  const Index r_G = ng > 0 ? qr_GU_.rank() : 0;
+  action.n_av = static_cast<int>(r_G);
+  action.n_af = static_cast<int>(na - r_G);
+  n_av_ = r_G;
+
+  auto y = y_.head(n_null_);
+  y.setZero();
+  for (Index k = 0; k < r_G; ++k) y(k) = rhs_(qr_GU_.perm(k));
+  qr_GU_.solve_r11_transpose(y.head(r_G));
+  qr_GU_.apply_q(y);
+  action.v_star.noalias() = U_.topLeftCorner(n, n_null_).lazyProduct(y);
+  double scaled_residual = 0, residual = 0;
+  for (Index i = 0; i < ng; ++i) {
+    scaled_residual = std::max(scaled_residual, std::abs(GUt.col(i).dot(y) - rhs_(i)));
+    residual = std::max(residual, std::abs(p.G.row(i).dot(action.v_star) - p.b_G(i)));
+  }
+  for (Index i = 0; i < nl; ++i)
+    residual = std::max(residual, std::abs(p.N_all.row(i).dot(action.v_star)));
   action.info.velocity_residual = residual;
   if (!(scaled_residual <= 1e-8 * std::max(1.0, rhs_max))) return Status::kInfeasibleVelocity;
   if (action.n_av > na) return Status::kInfeasibleVelocity;
@@ -274,10 +306,11 @@ inline Status VelocitySelection::solve(const Problem& p, const Settings& setting
     return Status::kSolved;
   }
 
-  // 2. null(N), null([N; G]), B_c (eq. 13) and M = U^T B_c; eq. 14.
-  qr_N_.q_columns(r_N, U_.topLeftCorner(n, n_null_));
-  const Index n_z = n - r_NG;
-  qr_NG_.q_columns(r_NG, Z_.topLeftCorner(n, n_z));
+  // 2. null([N; G]) = U null(G U), B_c (eq. 13) and M = U^T B_c; eq. 14.
+  const Index n_z = n_null_ - r_G;
+  auto null_gu = grad_.topLeftCorner(n_null_, n_z);  // free until the sampling
+  qr_GU_.q_columns(r_G, null_gu);
+  Z_.topLeftCorner(n, n_z).noalias() = U_.topLeftCorner(n, n_null_).lazyProduct(null_gu);
   qr_Za_.compute(Z_.block(nu, 0, na, n_z), rank_tol_);
   n_c_ = na - qr_Za_.rank();
   if (n_c_ < n_av_) return Status::kInfeasibleVelocity;
@@ -286,6 +319,7 @@ inline Status VelocitySelection::solve(const Problem& p, const Settings& setting
       U_.block(nu, 0, na, n_null_).transpose() * B_c_.topLeftCorner(na, n_c_);
   qr_small_.compute(M_.topLeftCorner(n_null_, n_c_), rank_tol_);
   if (qr_small_.rank() < n_av_) return Status::kInfeasibleVelocity;
+  align_basis();
 
   // 3. Sampling with the eq. 15 cost.
   const bool refined = settings.velocity_method == VelocityMethod::kSamplingRefined;

@@ -6,11 +6,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hfvc/detail/symmetric_eigen.hpp"
+
 namespace hfvc::detail {
 
 /// polar(A) = A (A^T A)^(-1/2): the matrix with orthonormal columns nearest to A, which also
 /// maximizes <A, K> over all K with orthonormal columns. The k x k eigenproblem is solved by
-/// cyclic Jacobi rotations. Sized once for at most max_k columns; compute() is real-time safe.
+/// cyclic Jacobi rotations (jacobi_eigen). Sized once for at most max_k columns; compute() is real-time safe.
 class PolarFactor {
  public:
   using Index = Eigen::Index;
@@ -31,14 +33,7 @@ class PolarFactor {
     S.noalias() = a.transpose() * a;
     V.setIdentity();
     const double scale = std::max(S.diagonal().maxCoeff(), 1e-300);
-    for (int sweep = 0; sweep < 50; ++sweep) {
-      double off = 0;
-      for (Index p = 0; p < k; ++p)
-        for (Index q = p + 1; q < k; ++q) off += S(p, q) * S(p, q);
-      if (off <= 1e-30 * scale * scale) break;
-      for (Index p = 0; p < k; ++p)
-        for (Index q = p + 1; q < k; ++q) rotate(S, V, p, q);
-    }
+    jacobi_eigen(S, V);
     for (Index i = 0; i < k; ++i) {
       const double lambda = std::max(S(i, i), 1e-14 * scale);
       V.col(i) /= std::sqrt(std::sqrt(lambda));  // V diag(lambda^-1/4)
@@ -48,30 +43,6 @@ class PolarFactor {
   }
 
  private:
-  template <typename MS, typename MV>
-  static void rotate(MS& S, MV& V, Index p, Index q) noexcept {
-    const double spq = S(p, q);
-    if (spq == 0.0) return;
-    const double theta = (S(q, q) - S(p, p)) / (2.0 * spq);
-    const double t = (theta >= 0 ? 1.0 : -1.0) / (std::abs(theta) + std::sqrt(theta * theta + 1.0));
-    const double c = 1.0 / std::sqrt(t * t + 1.0), s = t * c;
-    const Index k = S.rows();
-    for (Index r = 0; r < k; ++r) {
-      if (r == p || r == q) continue;
-      const double srp = S(r, p), srq = S(r, q);
-      S(r, p) = S(p, r) = c * srp - s * srq;
-      S(r, q) = S(q, r) = s * srp + c * srq;
-    }
-    S(p, p) -= t * spq;
-    S(q, q) += t * spq;
-    S(p, q) = S(q, p) = 0.0;
-    for (Index r = 0; r < k; ++r) {
-      const double vrp = V(r, p), vrq = V(r, q);
-      V(r, p) = c * vrp - s * vrq;
-      V(r, q) = s * vrp + c * vrq;
-    }
-  }
-
   Eigen::MatrixXd S_, V_, W_;
 };
 

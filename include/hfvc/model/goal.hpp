@@ -1,0 +1,71 @@
+/// @file
+/// @brief Goal rows G v = b_G (Hou & Mason, ICRA 2019, eq. 1) on the velocity of one body: full or
+/// partial twists (eq. 28-29 gives the twist of a rotation) and velocities of body points. Bodies
+/// without goal rows, the hand as a rule, are left free.
+#pragma once
+
+#include <Eigen/Core>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "hfvc/model/coordinates.hpp"
+#include "hfvc/model/point_contact.hpp"
+
+namespace hfvc::model {
+
+/// A goal under construction: G (n_G x n_v) and b_G (n_G).
+struct GoalRows {
+  Eigen::MatrixXd G;
+  Eigen::VectorXd b_G;
+
+  explicit GoalRows(int n_v = 0) : G(0, n_v), b_G(0) {}
+
+  /// Appends the rows @p rows (k x n_v) with right-hand sides @p b (k).
+  void append(const Eigen::MatrixXd& rows, const Eigen::VectorXd& b) {
+    const Eigen::Index k = G.rows();
+    G.conservativeResize(k + rows.rows(), Eigen::NoChange);
+    b_G.conservativeResize(k + rows.rows());
+    G.bottomRows(rows.rows()) = rows;
+    b_G.tail(rows.rows()) = b;
+  }
+};
+
+/// Fixes entries of body @p index's generalized velocity: v_body[components[j]] = velocity[
+/// components[j]] for each j (a partial goal; all entries for a full one). For a kTwist body these
+/// are the body twist (v, w) in the body frame, e.g. rotation_body_twist() for eq. 28-29.
+/// @throws std::invalid_argument for a component outside [0, n_v(body)) or a velocity of the wrong
+///         size.
+inline void add_velocity_goal(const Coordinates& coords, int index,
+                              const std::vector<int>& components, const Eigen::VectorXd& velocity,
+                              GoalRows& goal) {
+  const BodyCoordinates& b = coords.body(index);
+  if (velocity.size() != b.n_v())
+    throw std::invalid_argument("goal velocity: expected " + std::to_string(b.n_v()) +
+                                " entries, got " + std::to_string(velocity.size()));
+  Eigen::MatrixXd rows =
+      Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(components.size()), coords.n_v());
+  Eigen::VectorXd values(rows.rows());
+  for (Eigen::Index j = 0; j < rows.rows(); ++j) {
+    const int c = components[static_cast<size_t>(j)];
+    if (c < 0 || c >= b.n_v())
+      throw std::invalid_argument("goal components: " + std::to_string(c) + " is not in [0, " +
+                                  std::to_string(b.n_v()) + ")");
+    rows(j, b.v_index + c) = 1.0;
+    values(j) = velocity(c);
+  }
+  goal.append(rows, values);
+}
+
+/// Fixes the speed [m/s] of the point B_p of body @p index along the unit world direction
+/// W_direction: W_direction^T W_x_dot = speed, one row (the authors' goal of flip against a corner
+/// is of this kind).
+inline void add_point_velocity_goal(const Coordinates& coords, const Eigen::VectorXd& q, int index,
+                                    const Eigen::Vector3d& B_p, const Eigen::Vector3d& W_direction,
+                                    double speed, GoalRows& goal) {
+  Eigen::MatrixXd J_x = Eigen::MatrixXd::Zero(3, coords.n_v());
+  add_point_velocity_jacobian(coords, q, index, B_p, 1.0, J_x);
+  goal.append(W_direction.normalized().transpose() * J_x, Eigen::VectorXd::Constant(1, speed));
+}
+
+}  // namespace hfvc::model
