@@ -1,0 +1,81 @@
+/// @file
+/// @brief Parameters of the simulated IRB120 cell: table, cloth, block, finger, sensor, physics.
+///
+/// Frames: W is the world frame of the MuJoCo model and also the robot's base frame (the IRB120's
+/// base_link, z up); the table top is the plane z = table_top_z_m. The block's pivot edge is its
+/// bottom edge on the +x face (the side away from the robot), along y; tilting turns the block
+/// about +y. T is the tool frame: the URDF's `finger_tip`, the centre of the finger sphere (its z
+/// axis points back towards the flange). S is the force/torque sensor's frame (`ft_sensor`). Units
+/// are SI.
+#pragma once
+
+#include <Eigen/Core>
+
+namespace hfvc::sim::cell {
+
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+
+/// MuJoCo's soft-contact parameters (solref, solimp) of one contact pair.
+struct SoftContact {
+  double timeconst_s = 0.005;  ///< solref[0]: time constant of the contact spring-damper [s]
+  double dampratio = 1.0;      ///< solref[1]: damping ratio [-]
+  double dmin = 0.9;           ///< solimp[0]: impedance at zero penetration [-]
+  double dmax = 0.99;          ///< solimp[1]: impedance at `width` penetration [-]
+  double width_m = 0.001;      ///< solimp[2]: penetration over which impedance ramps [m]
+};
+
+/// The block to tilt: a cube resting on the cloth, edges along the world axes.
+struct BlockSettings {
+  double size_m = 0.075;         ///< edge length [m]
+  double mass_kg = 0.5;          ///< mass [kg] (the authors' block-tilting model)
+  double x_m = 0.35;             ///< centre of the footprint along world x [m]
+  double y_m = 0.0;              ///< centre of the footprint along world y [m]
+  double friction_table = 0.8;   ///< Coulomb friction block-cloth [-]
+  double friction_finger = 0.8;  ///< Coulomb friction block-finger [-]
+};
+
+/// The cloth on the table: a compliant layer under the block.
+struct ClothSettings {
+  double thickness_m = 0.002;   ///< [m]
+  double half_extent_m = 0.20;  ///< half side of the square cloth, centred under the block [m]
+  SoftContact contact{0.02, 1.0, 0.8, 0.99, 0.002};  ///< block-cloth and finger-cloth contact
+};
+
+/// The point finger: a small sphere whose centre is the tool frame T. The robot holds it through
+/// a spring-damper (the compliance of arm, sensor and finger) whose anchor is the tool pose the
+/// robot's position loop reached; the finger's own weight is carried by the robot.
+struct FingerSettings {
+  double radius_m = 0.005;                            ///< [m]
+  double mass_kg = 0.1;                               ///< moving mass of the finger [kg]
+  double stiffness_n_per_m = 2.0e4;                   ///< arm + sensor + finger [N/m]
+  double damping_ratio = 1.0;                         ///< of that spring-damper [-]
+  double friction_cloth = 0.5;                        ///< Coulomb friction finger-cloth [-]
+  SoftContact contact{0.004, 1.0, 0.9, 0.99, 0.001};  ///< finger-block contact
+};
+
+/// What the force/torque sensor sees besides the contact: the tool's weight and a bias (the noise
+/// is the sensor emulator's, see hfvc::sim::ati::NoiseSettings). The tool is everything below the
+/// sensor (adapter, finger); its numbers default to the URDF's finger_tip inertial (the authors'
+/// measured tool compensation).
+struct SensorSettings {
+  double tool_mass_kg = 0.188;                                             ///< [kg]
+  Eigen::Vector3d T_p_com = Eigen::Vector3d(-0.00054, -0.000007, 0.0761);  ///< in T [m]
+  /// Constant offset in every sample, in S: [N, N, N, Nm, Nm, Nm].
+  Vector6d S_w_bias = (Vector6d() << 0.8, -0.5, 1.2, 0.02, -0.015, 0.005).finished();
+};
+
+/// Everything the world needs.
+struct CellSettings {
+  double timestep_s = 0.001;   ///< physics step [s]
+  double settle_time_s = 0.8;  ///< the block settles this long before time zero [s]
+  double table_top_z_m = 0.0;  ///< table surface height in W [m]
+  BlockSettings block;
+  ClothSettings cloth;
+  FingerSettings finger;
+  SensorSettings sensor;
+};
+
+/// Checks every field; \throws std::invalid_argument naming the first bad one and its value.
+void validate(const CellSettings& settings);
+
+}  // namespace hfvc::sim::cell

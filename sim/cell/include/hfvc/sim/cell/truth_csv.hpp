@@ -1,0 +1,20 @@
+/// @file
+/// @brief The cell's ground truth as CSV: one row per robot cycle, for logs and plots.
+#pragma once
+
+#include <cstdio>
+
+#include "hfvc/sim/cell/cell_world.hpp"
+
+namespace hfvc::sim::cell {
+
+/// Writes the header line: time_s, tilt_deg, pivot_slip_mm, pivot_lift_mm, finger_block_contact,
+/// finger_cloth_contact, contact_normal_n, contact_fx_n .. contact_fz_n (force on the finger, W),
+/// tool_x_m .. tool_z_m (the robot's tool pose T), finger_x_m .. finger_z_m (finger centre),
+/// block_x_m .. block_z_m (block centre). Degrees and millimetres are named so; the rest is SI.
+void write_truth_csv_header(std::FILE* out);
+
+/// Writes one row in the order of the header.
+void write_truth_csv_row(std::FILE* out, const GroundTruth& truth);
+
+}  // namespace hfvc::sim::cell

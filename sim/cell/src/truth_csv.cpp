@@ -1,0 +1,28 @@
+#include "hfvc/sim/cell/truth_csv.hpp"
+
+namespace hfvc::sim::cell {
+
+void write_truth_csv_header(std::FILE* out) {
+  std::fputs(
+      "time_s,tilt_deg,pivot_slip_mm,pivot_lift_mm,finger_block_contact,finger_cloth_contact,"
+      "contact_normal_n,contact_fx_n,contact_fy_n,contact_fz_n,tool_x_m,tool_y_m,tool_z_m,"
+      "finger_x_m,finger_y_m,finger_z_m,block_x_m,block_y_m,block_z_m\n",
+      out);
+}
+
+void write_truth_csv_row(std::FILE* out, const GroundTruth& g) {
+  constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+  const Eigen::Vector3d& f = g.finger.W_f;
+  const Eigen::Vector3d tool = g.W_T_tool.translation();
+  const Eigen::Vector3d block = g.W_T_block.translation();
+  std::fprintf(out,
+               "%.4f,%.4f,%.4f,%.4f,%d,%d,%.4f,%.4f,%.4f,%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,"
+               "%.6f,%.6f\n",
+               g.time_s, g.tilt_rad * kRadToDeg, g.pivot_slip_m * 1e3, g.pivot_lift_m * 1e3,
+               g.finger.touching_block ? 1 : 0, g.finger.touching_cloth ? 1 : 0,
+               g.finger.block_normal_force_n, f.x(), f.y(), f.z(), tool.x(), tool.y(), tool.z(),
+               g.W_p_finger.x(), g.W_p_finger.y(), g.W_p_finger.z(), block.x(), block.y(),
+               block.z());
+}
+
+}  // namespace hfvc::sim::cell

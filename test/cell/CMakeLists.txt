@@ -1,0 +1,16 @@
+# Tests of the IRB120 model (hfvc::robot) and of the simulated cell (hfvc_sim_cell).
+if(TARGET hfvc::robot)
+  find_package(urdfdom REQUIRED)
+  hfvc_add_gtest(test_robot
+    SOURCES test_robot_model.cpp test_irb120_kinematics.cpp
+    LIBS hfvc::robot urdfdom::urdfdom_model)
+endif()
+if(TARGET hfvc_sim_cell)
+  find_package(mujoco REQUIRED)
+  hfvc_add_gtest(test_cell
+    SOURCES test_cell_world.cpp test_sensor_wrench.cpp test_cell_simulation.cpp
+    LIBS hfvc_sim_cell mujoco::mujoco)
+endif()
+if(TARGET hfvc_sim_cell AND TARGET hfvc_egm_proto)
+  hfvc_add_gtest(test_cell_server SOURCES test_cell_server.cpp LIBS hfvc_sim_cell hfvc_egm_proto)
+endif()
