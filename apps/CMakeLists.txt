@@ -4,16 +4,45 @@ find_package(CLI11 REQUIRED)
 add_executable(hfvc_cli hfvc/main.cpp)
 set_target_properties(hfvc_cli PROPERTIES OUTPUT_NAME hfvc)
 target_link_libraries(hfvc_cli PRIVATE hfvc::hfvc CLI11::CLI11)
+target_compile_definitions(hfvc_cli PRIVATE HFVC_VERSION="${PROJECT_VERSION}")
 hfvc_set_warnings(hfvc_cli)
 install(TARGETS hfvc_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-# Subcommands append their sources and libraries below, one block each.
+# Subcommands append their sources and libraries below, one block each. A block adds its
+# cmd_<name>.cpp with target_sources(hfvc_cli PRIVATE ...), its libraries, and the compile
+# definition HFVC_HAVE_<NAME>_CMD (NAME upper case, '-' as '_': HFVC_HAVE_FT_READ_CMD); main.cpp
+# registers add_<name>_command() only under that definition, so a block may sit behind an if()
+# (a part that is not built) and the command simply does not exist then.
 # [solve]
+target_sources(hfvc_cli PRIVATE hfvc/cmd_solve.cpp)
+target_link_libraries(hfvc_cli PRIVATE hfvc::io)
+target_compile_definitions(hfvc_cli PRIVATE HFVC_HAVE_SOLVE_CMD)
+if(TARGET hfvc::ipopt)  # `hfvc solve --backend ipopt`
+  target_link_libraries(hfvc_cli PRIVATE hfvc::ipopt)
+  target_compile_definitions(hfvc_cli PRIVATE HFVC_HAVE_IPOPT)
+endif()
 # [example]
+target_sources(hfvc_cli PRIVATE hfvc/cmd_example.cpp)
+target_link_libraries(hfvc_cli PRIVATE hfvc::io hfvc::model_io)
+target_compile_definitions(hfvc_cli PRIVATE HFVC_HAVE_EXAMPLE_CMD)
 # [ft-read]
+if(TARGET hfvc::ati)
+  target_sources(hfvc_cli PRIVATE hfvc/cmd_ft_read.cpp)
+  target_link_libraries(hfvc_cli PRIVATE hfvc::ati)
+  target_compile_definitions(hfvc_cli PRIVATE HFVC_HAVE_FT_READ_CMD)
+endif()
 # [demo]
+if(TARGET hfvc::sim_cell AND TARGET hfvc::block_tilt)
+  target_sources(hfvc_cli PRIVATE hfvc/cmd_demo.cpp hfvc/demo/trial.cpp)
+  target_link_libraries(hfvc_cli PRIVATE hfvc::sim_cell)
+  target_compile_definitions(hfvc_cli PRIVATE HFVC_HAVE_DEMO_CMD
+    HFVC_DEMO_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/hfvc_demo_plot.py")
+  add_dependencies(hfvc_cli hfvc_controller)  # the demo spawns it from the same folder tree
+  install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/hfvc_demo_plot.py
+    DESTINATION ${CMAKE_INSTALL_DATADIR}/hfvc/scripts)
+endif()
 
 # The `hfvc_controller` program.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/hfvc_controller/main.cpp)
+if(TARGET hfvc::control AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/hfvc_controller/main.cpp)
   add_subdirectory(hfvc_controller)
 endif()
