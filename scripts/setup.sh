@@ -16,7 +16,7 @@ packages=(
   libcurl4-openssl-dev libcpp-httplib-dev libssl-dev
   python3-matplotlib python3-numpy
   colcon python3-colcon-cmake python3-colcon-test-result python3-colcon-package-information
-  can-utils valgrind clang
+  can-utils valgrind clang libclang-rt-14-dev
 )
 
 missing=()

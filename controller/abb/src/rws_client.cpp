@@ -1,0 +1,282 @@
+#include "hfvc/abb/rws_client.hpp"
+
+#include <curl/curl.h>
+
+#include <cctype>
+#include <cstdlib>
+#include <mutex>
+
+namespace hfvc::abb {
+namespace {
+
+constexpr const char* kFormType = "Content-Type: application/x-www-form-urlencoded";
+
+size_t append_body(char* data, size_t size, size_t count, void* user) {
+  static_cast<std::string*>(user)->append(data, size * count);
+  return size * count;
+}
+
+/// Text of the first element whose class attribute is exactly `cls`, e.g.
+/// `<span class="opmode">AUTO</span>` -> "AUTO". Empty when absent.
+std::string find_class_value(const std::string& xhtml, const std::string& cls) {
+  const std::string key = "class=\"" + cls + "\"";
+  std::size_t at = xhtml.find(key);
+  if (at == std::string::npos) return {};
+  at = xhtml.find('>', at + key.size());
+  if (at == std::string::npos) return {};
+  const std::size_t end = xhtml.find('<', at + 1);
+  if (end == std::string::npos) return {};
+  return xhtml.substr(at + 1, end - at - 1);
+}
+
+void check_signal_name(const std::string& name) {
+  if (name.empty()) throw std::invalid_argument("RWS: empty IO signal name");
+  for (const char c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') {
+      throw std::invalid_argument("RWS: IO signal name '" + name +
+                                  "' may contain only letters, digits and '_'");
+    }
+  }
+}
+
+}  // namespace
+
+void apply_rws_credentials_from_environment(RwsSettings& settings) {
+  if (const char* user = std::getenv("HFVC_RWS_USER")) settings.user = user;
+  if (const char* password = std::getenv("HFVC_RWS_PASSWORD")) settings.password = password;
+}
+
+const char* to_string(OperationMode m) noexcept {
+  switch (m) {
+    case OperationMode::kAuto:
+      return "AUTO";
+    case OperationMode::kManualReduced:
+      return "MANR";
+    case OperationMode::kManualFull:
+      return "MANF";
+    case OperationMode::kUnknown:
+      return "unknown";
+  }
+  return "unknown";
+}
+
+struct RwsClient::Impl {
+  RwsSettings settings;
+  std::string base;  ///< http://host:port, never with credentials
+  CURL* curl = nullptr;
+  curl_slist* form_header = nullptr;
+  std::string body;
+  bool session = false;  ///< a request got past authentication
+  char error[CURL_ERROR_SIZE] = {};
+
+  explicit Impl(RwsSettings s) : settings(std::move(s)) {
+    static std::once_flag global_init;
+    std::call_once(global_init, [] { curl_global_init(CURL_GLOBAL_DEFAULT); });
+    base = "http://" + settings.host + ":" + std::to_string(settings.port);
+    curl = curl_easy_init();
+    form_header = curl_slist_append(nullptr, kFormType);
+    if (curl == nullptr || form_header == nullptr) {
+      throw std::runtime_error("RWS: cannot initialise libcurl");
+    }
+    const long timeout_ms = static_cast<long>(settings.timeout.count());
+    curl_easy_setopt(curl, CURLOPT_HTTPAUTH, CURLAUTH_DIGEST);
+    curl_easy_setopt(curl, CURLOPT_USERNAME, settings.user.c_str());
+    curl_easy_setopt(curl, CURLOPT_PASSWORD, settings.password.c_str());
+    curl_easy_setopt(curl, CURLOPT_COOKIEFILE, "");  // in-memory cookie engine
+    curl_easy_setopt(curl, CURLOPT_TIMEOUT_MS, timeout_ms);
+    curl_easy_setopt(curl, CURLOPT_CONNECTTIMEOUT_MS, timeout_ms);
+    curl_easy_setopt(curl, CURLOPT_NOSIGNAL, 1L);
+    curl_easy_setopt(curl, CURLOPT_WRITEFUNCTION, append_body);
+    curl_easy_setopt(curl, CURLOPT_WRITEDATA, &body);
+    curl_easy_setopt(curl, CURLOPT_ERRORBUFFER, error);
+  }
+  ~Impl() {
+    curl_slist_free_all(form_header);
+    if (curl != nullptr) curl_easy_cleanup(curl);
+  }
+
+  /// One request; returns the HTTP status. Throws kTransport when no reply arrives.
+  long perform(const char* method, const std::string& path, const std::string* form) {
+    body.clear();
+    error[0] = '\0';
+    const std::string url = base + path;
+    curl_easy_setopt(curl, CURLOPT_URL, url.c_str());
+    if (form != nullptr) {
+      curl_easy_setopt(curl, CURLOPT_POST, 1L);
+      curl_easy_setopt(curl, CURLOPT_POSTFIELDS, form->c_str());
+      curl_easy_setopt(curl, CURLOPT_POSTFIELDSIZE, static_cast<long>(form->size()));
+      curl_easy_setopt(curl, CURLOPT_HTTPHEADER, form_header);
+    } else {
+      curl_easy_setopt(curl, CURLOPT_HTTPGET, 1L);
+      curl_easy_setopt(curl, CURLOPT_HTTPHEADER, nullptr);
+    }
+    const CURLcode rc = curl_easy_perform(curl);
+    if (rc != CURLE_OK) {
+      throw RwsError(RwsErrorKind::kTransport,
+                     std::string("RWS ") + method + " " + url +
+                         " failed: " + (error[0] ? error : curl_easy_strerror(rc)));
+    }
+    long status = 0;
+    curl_easy_getinfo(curl, CURLINFO_RESPONSE_CODE, &status);
+    if (status != 401) session = true;
+    return status;
+  }
+
+  /// A request with abb_librws's error handling: on 5xx the session (cookies) is dropped and the
+  /// request retried once; 401 and other failures throw with a message naming what is wrong.
+  std::string request(const char* method, const std::string& path, const std::string* form,
+                      long expected) {
+    long status = perform(method, path, form);
+    if (status >= 500) {
+      curl_easy_setopt(curl, CURLOPT_COOKIELIST, "ALL");
+      status = perform(method, path, form);
+    }
+    if (status == expected) return body;
+    const std::string where = std::string(method) + " " + base + path;
+    if (status == 401) {
+      throw RwsError(RwsErrorKind::kAuthentication,
+                     "RWS at " + base + " refused the credentials (HTTP 401 on " + where +
+                         "); set the RWS user and password in the configuration or in "
+                         "HFVC_RWS_USER / HFVC_RWS_PASSWORD");
+    }
+    std::string detail = find_class_value(body, "msg");
+    if (!detail.empty()) detail = ": " + detail;
+    throw RwsError(
+        status >= 400 && status < 500 ? RwsErrorKind::kRejected : RwsErrorKind::kTransport,
+        where + " returned HTTP " + std::to_string(status) + " (expected " +
+            std::to_string(expected) + ")" + detail);
+  }
+
+  std::string get_value(const std::string& path, const std::string& cls) {
+    const std::string xhtml = request("GET", path, nullptr, 200);
+    std::string value = find_class_value(xhtml, cls);
+    if (value.empty()) {
+      throw RwsError(RwsErrorKind::kProtocol,
+                     "RWS GET " + base + path + ": the reply has no class=\"" + cls + "\" field");
+    }
+    return value;
+  }
+
+  void post(const std::string& path, const std::string& form) { request("POST", path, &form, 204); }
+};
+
+RwsClient::RwsClient(RwsSettings settings) {
+  if (settings.host.empty()) throw std::invalid_argument("RwsClient: empty host");
+  if (settings.timeout.count() <= 0) {
+    throw std::invalid_argument("RwsClient: timeout must be positive");
+  }
+  if (settings.toggle_attempts < 1) {
+    throw std::invalid_argument("RwsClient: toggle_attempts must be at least 1");
+  }
+  check_signal_name(settings.start_signal);
+  check_signal_name(settings.stop_signal);
+  impl_ = std::make_unique<Impl>(std::move(settings));
+}
+
+RwsClient::~RwsClient() {
+  logout();
+}
+
+OperationMode RwsClient::operation_mode() {
+  const std::string mode = impl_->get_value("/rw/panel/opmode", "opmode");
+  if (mode == "AUTO") return OperationMode::kAuto;
+  if (mode == "MANR") return OperationMode::kManualReduced;
+  if (mode == "MANF") return OperationMode::kManualFull;
+  return OperationMode::kUnknown;
+}
+
+ControllerState RwsClient::controller_state() {
+  const std::string state = impl_->get_value("/rw/panel/ctrlstate", "ctrlstate");
+  if (state == "motoron") return ControllerState::kMotorsOn;
+  if (state == "motoroff") return ControllerState::kMotorsOff;
+  return ControllerState::kOther;
+}
+
+void RwsClient::set_motors_on(bool on) {
+  impl_->post("/rw/panel/ctrlstate?action=setctrlstate",
+              on ? "ctrl-state=motoron" : "ctrl-state=motoroff");
+}
+
+RapidExecution RwsClient::rapid_execution() {
+  const std::string state = impl_->get_value("/rw/rapid/execution", "ctrlexecstate");
+  return state == "running" ? RapidExecution::kRunning : RapidExecution::kStopped;
+}
+
+void RwsClient::reset_program_pointer() {
+  impl_->post("/rw/rapid/execution?action=resetpp", "");
+}
+
+void RwsClient::start_rapid() {
+  impl_->post("/rw/rapid/execution?action=start",
+              "regain=continue&execmode=continue&cycle=forever&condition=none&stopatbp=disabled"
+              "&alltaskbytsp=false");
+}
+
+void RwsClient::stop_rapid() {
+  impl_->post("/rw/rapid/execution?action=stop", "stopmode=stop");
+}
+
+std::string RwsClient::read_signal(const std::string& name) {
+  check_signal_name(name);
+  return impl_->get_value("/rw/iosystem/signals/" + name, "lvalue");
+}
+
+void RwsClient::write_signal(const std::string& name, const std::string& value) {
+  check_signal_name(name);
+  impl_->post("/rw/iosystem/signals/" + name + "?action=set", "lvalue=" + value);
+}
+
+void RwsClient::set_signal_confirmed(const std::string& name, const std::string& value) {
+  std::string read;
+  for (int attempt = 0; attempt < impl_->settings.toggle_attempts; ++attempt) {
+    write_signal(name, value);
+    read = read_signal(name);
+    if (read == value) return;
+  }
+  throw RwsError(RwsErrorKind::kNotConfirmed, "RWS: IO signal " + name + " reads '" + read +
+                                                  "' after " +
+                                                  std::to_string(impl_->settings.toggle_attempts) +
+                                                  " writes of '" + value + "'");
+}
+
+void RwsClient::start_egm_session() {
+  const OperationMode mode = operation_mode();
+  if (mode != OperationMode::kAuto) {
+    throw RwsError(RwsErrorKind::kNotAuto,
+                   std::string("the robot controller at ") + impl_->base + " is in operator mode " +
+                       to_string(mode) +
+                       "; starting EGM through RWS needs AUTO (turn the key switch to AUTO, or "
+                       "start the RAPID program from the FlexPendant and run without RWS)");
+  }
+  if (controller_state() != ControllerState::kMotorsOn) {
+    set_motors_on(true);
+    if (controller_state() != ControllerState::kMotorsOn) {
+      throw RwsError(RwsErrorKind::kRejected,
+                     "the robot controller at " + impl_->base + " did not switch the motors on");
+    }
+  }
+  if (rapid_execution() == RapidExecution::kRunning) stop_rapid();
+  reset_program_pointer();
+  start_rapid();
+  set_signal_confirmed(impl_->settings.start_signal, "0");
+  set_signal_confirmed(impl_->settings.start_signal, "1");
+}
+
+void RwsClient::stop_egm_session() {
+  set_signal_confirmed(impl_->settings.stop_signal, "0");
+  set_signal_confirmed(impl_->settings.stop_signal, "1");
+  if (rapid_execution() == RapidExecution::kRunning) stop_rapid();
+}
+
+void RwsClient::logout() noexcept {
+  if (!impl_ || !impl_->session) return;
+  impl_->session = false;
+  try {
+    impl_->perform("GET", "/logout", nullptr);
+  } catch (...) {
+    // Best effort: the controller ends idle sessions on its own.
+  }
+  curl_easy_setopt(impl_->curl, CURLOPT_COOKIELIST, "ALL");
+}
+
+}  // namespace hfvc::abb

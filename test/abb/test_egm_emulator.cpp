@@ -1,0 +1,294 @@
+// The loopback robot (sim/abb EgmEmulator) against the real EgmServer: lag, first-order tracking,
+// speed clamp, the session-end reasons, and each injected fault as the server sees it.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <functional>
+#include <vector>
+
+#include "hfvc/abb/egm_server.hpp"
+#include "hfvc/sim/abb/egm_emulator.hpp"
+
+namespace {
+
+namespace abb = hfvc::abb;
+namespace sim = hfvc::sim::abb;
+using namespace std::chrono_literals;
+
+abb::EgmServerSettings loopback() {
+  abb::EgmServerSettings s;
+  s.bind_address = "127.0.0.1";
+  s.port = 0;
+  s.robot_address = "127.0.0.1";
+  return s;
+}
+
+/// An EgmServer answering a lock-step emulator; `command` maps each message to the answer.
+struct Cell {
+  using Command = std::function<abb::EgmPoseCommand(const abb::EgmRobotMessage&)>;
+
+  explicit Cell(sim::EgmEmulatorSettings s = {}, std::shared_ptr<sim::Plant> plant = {})
+      : server(loopback()), emulator(with_port(s, server.port()), std::move(plant)) {
+    emulator.start();
+    emulator.start_session();
+  }
+  ~Cell() { emulator.stop(); }
+
+  static sim::EgmEmulatorSettings with_port(sim::EgmEmulatorSettings s, std::uint16_t port) {
+    s.sensor_port = port;
+    return s;
+  }
+
+  /// Receives up to `n` messages (stopping at the first non-kOk status) and answers each.
+  abb::ReceiveStatus run(int n, const Command& command, std::chrono::milliseconds timeout = 500ms) {
+    for (int i = 0; i < n; ++i) {
+      const abb::ReceiveStatus r = server.receive(m, timeout);
+      if (r != abb::ReceiveStatus::kOk) return r;
+      seen.push_back(m);
+      if (server.send(command(m)) != abb::SendStatus::kOk) ADD_FAILURE() << "send failed";
+    }
+    return abb::ReceiveStatus::kOk;
+  }
+  static abb::EgmPoseCommand hold(const abb::EgmRobotMessage& m) {
+    abb::EgmPoseCommand c;
+    c.wobj_T_tool = m.wobj_T_tool.value_or(abb::CartesianPose{});
+    return c;
+  }
+
+  abb::EgmServer server;
+  sim::EgmEmulator emulator;
+  abb::EgmRobotMessage m;
+  std::vector<abb::EgmRobotMessage> seen;
+};
+
+sim::EgmEmulatorSettings lock_step() {
+  sim::EgmEmulatorSettings s;
+  s.clock = sim::ClockMode::kLockStep;
+  s.lock_step_reply_timeout = 200ms;  // generous: a loaded machine must not lose answers
+  return s;
+}
+
+TEST(EgmEmulator, PureDelayThenFirstOrderTracking) {
+  Cell cell(lock_step());
+  Eigen::Vector3d start;
+  const double step_m = 0.01;
+  ASSERT_EQ(cell.run(120,
+                     [&](const abb::EgmRobotMessage& m) {
+                       if (m.seqno == 0) start = m.wobj_T_tool->position_m;
+                       abb::EgmPoseCommand c = Cell::hold(m);
+                       c.wobj_T_tool.position_m = start + Eigen::Vector3d(step_m, 0.0, 0.0);
+                       c.wobj_T_tool.orientation = cell.seen.front().wobj_T_tool->orientation;
+                       return c;
+                     }),
+            abb::ReceiveStatus::kOk);
+  const auto x = [&](std::size_t k) {
+    return cell.seen[k].wobj_T_tool->position_m.x() - start.x();
+  };
+  // Answer 0 reaches the plant after delay_cycles = 4 cycles: messages 0..4 show no motion.
+  for (std::size_t k = 0; k <= 4; ++k) EXPECT_DOUBLE_EQ(x(k), 0.0) << "message " << k;
+  // Then e_{k+1} = (1 - gain dt) e_k with gain 20/s and dt 4 ms.
+  EXPECT_NEAR(x(5), step_m * 20.0 * 0.004, 1e-12);
+  EXPECT_NEAR(x(6), step_m * (1.0 - 0.92 * 0.92), 1e-12);
+  EXPECT_NEAR(x(119), step_m, 1e-5);
+  // The robot's clock: 4 ms per message, seqno from 0, the planned pose is the delayed reference.
+  for (std::size_t k = 1; k < cell.seen.size(); ++k) {
+    EXPECT_EQ(cell.seen[k].seqno, k);
+    EXPECT_EQ(cell.seen[k].tm_ms - cell.seen[k - 1].tm_ms, 4u);
+  }
+  EXPECT_NEAR(cell.seen[5].planned_wobj_T_tool->position_m.x() - start.x(), step_m, 1e-12);
+  EXPECT_DOUBLE_EQ(cell.seen[3].planned_wobj_T_tool->position_m.x() - start.x(), 0.0);
+  ASSERT_TRUE(cell.seen[0].feedback_time_us.has_value());
+  EXPECT_EQ(*cell.seen[1].feedback_time_us - *cell.seen[0].feedback_time_us, 4000u);
+  EXPECT_TRUE(cell.seen[0].utilization_rate.has_value());
+  EXPECT_EQ(cell.emulator.status().unanswered_cycles, 0u);
+}
+
+TEST(EgmEmulator, SpeedIsClamped) {
+  sim::EgmEmulatorSettings s = lock_step();
+  s.delay_cycles = 0;
+  Cell cell(s);
+  ASSERT_EQ(cell.run(10,
+                     [&](const abb::EgmRobotMessage& m) {
+                       abb::EgmPoseCommand c = Cell::hold(cell.seen.front());
+                       c.wobj_T_tool.position_m.y() += 0.5;  // far: k e = 10 m/s > 1 m/s
+                       (void)m;
+                       return c;
+                     }),
+            abb::ReceiveStatus::kOk);
+  const double per_cycle =
+      cell.seen[5].wobj_T_tool->position_m.y() - cell.seen[4].wobj_T_tool->position_m.y();
+  EXPECT_NEAR(per_cycle, 1.0 * 0.004, 1e-12);  // FirstOrderPlantSettings::max_linear_mps
+}
+
+TEST(EgmEmulator, RotatesTheShortWayWithSpeedReference) {
+  sim::EgmEmulatorSettings s = lock_step();
+  s.delay_cycles = 0;
+  Cell cell(s);
+  const Eigen::Quaterniond turn(Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitZ()));
+  ASSERT_EQ(cell.run(200,
+                     [&](const abb::EgmRobotMessage&) {
+                       abb::EgmPoseCommand c = Cell::hold(cell.seen.front());
+                       // -q is the same rotation: the plant must not take the long way round.
+                       c.wobj_T_tool.orientation.coeffs() =
+                           -(turn * cell.seen.front().wobj_T_tool->orientation).coeffs();
+                       return c;
+                     }),
+            abb::ReceiveStatus::kOk);
+  const double travelled = cell.seen.back().wobj_T_tool->orientation.angularDistance(
+      cell.seen.front().wobj_T_tool->orientation);
+  EXPECT_NEAR(travelled, 0.2, 1e-4);
+}
+
+TEST(EgmEmulator, CommTimeoutEndsTheSession) {
+  sim::EgmEmulatorSettings s = lock_step();
+  s.comm_timeout_s = 0.1;  // 25 cycles
+  s.lock_step_reply_timeout = 2ms;
+  Cell cell(s);
+  ASSERT_EQ(cell.run(5, Cell::hold), abb::ReceiveStatus::kOk);
+  // Stop answering: the robot keeps sending for CommTimeout, then falls silent.
+  std::uint32_t last = 0;
+  abb::ReceiveStatus r;
+  while ((r = cell.server.receive(cell.m, 200ms)) == abb::ReceiveStatus::kOk) last = cell.m.seqno;
+  EXPECT_EQ(r, abb::ReceiveStatus::kSilent);
+  const sim::EgmEmulatorStatus st = cell.emulator.status();
+  EXPECT_FALSE(st.session_running);
+  EXPECT_EQ(st.last_end, sim::SessionEnd::kCommTimeout);
+  EXPECT_GE(last, 4u + 25u);
+  EXPECT_LE(last, 4u + 27u);
+  EXPECT_GE(st.unanswered_cycles, 25u);
+}
+
+TEST(EgmEmulator, ConvergenceEndsTheSessionWithAFinalMessage) {
+  sim::EgmEmulatorSettings s = lock_step();
+  s.convergence_time_s = 0.04;  // 10 cycles within \CondMinMax
+  Cell cell(s);
+  EXPECT_EQ(cell.run(100, Cell::hold, 100ms), abb::ReceiveStatus::kSilent);
+  ASSERT_FALSE(cell.seen.empty());
+  EXPECT_EQ(cell.seen.back().mci_state, abb::MciState::kStopped);
+  EXPECT_TRUE(cell.seen.back().mci_convergence_met);
+  EXPECT_LE(cell.seen.size(), 13u);
+  EXPECT_EQ(cell.emulator.status().last_end, sim::SessionEnd::kConvergence);
+}
+
+TEST(EgmEmulator, OutOfBoundsReferenceEndsTheSession) {
+  Cell cell(lock_step());
+  EXPECT_EQ(cell.run(
+                50,
+                [](const abb::EgmRobotMessage& m) {
+                  abb::EgmPoseCommand c = Cell::hold(m);
+                  if (m.seqno == 3) c.wobj_T_tool.position_m.z() = 2.0;  // above the box
+                  return c;
+                },
+                100ms),
+            abb::ReceiveStatus::kSilent);
+  EXPECT_EQ(cell.seen.back().mci_state, abb::MciState::kError);
+  EXPECT_EQ(cell.emulator.status().last_end, sim::SessionEnd::kOutOfBounds);
+}
+
+TEST(EgmEmulator, SupervisionErrorAndMotorsOff) {
+  for (const auto fault : {sim::EgmFault::kSupervisionError, sim::EgmFault::kMotorsOff}) {
+    Cell cell(lock_step());
+    ASSERT_EQ(cell.run(3, Cell::hold), abb::ReceiveStatus::kOk);
+    cell.emulator.inject(fault);
+    EXPECT_EQ(cell.run(50, Cell::hold, 100ms), abb::ReceiveStatus::kSilent);
+    const abb::EgmRobotMessage& last = cell.seen.back();
+    EXPECT_FALSE(abb::accepts_guidance(last));
+    if (fault == sim::EgmFault::kMotorsOff) {
+      EXPECT_EQ(last.motor_state, abb::MotorState::kOff);
+      EXPECT_EQ(cell.emulator.status().last_end, sim::SessionEnd::kMotorsOff);
+    } else {
+      EXPECT_EQ(last.mci_state, abb::MciState::kError);
+      EXPECT_EQ(cell.emulator.status().last_end, sim::SessionEnd::kSupervision);
+    }
+  }
+}
+
+struct FaultCase {
+  const char* name;
+  sim::EgmFault fault;
+  int count;
+  double value;
+  std::uint64_t abb::EgmServerStatistics::*counter;
+  std::uint64_t expected;
+};
+
+class EgmEmulatorFault : public ::testing::TestWithParam<FaultCase> {};
+
+TEST_P(EgmEmulatorFault, IsSeenAndCountedByTheServer) {
+  const FaultCase f = GetParam();
+  sim::EgmEmulatorSettings s = lock_step();
+  s.lock_step_reply_timeout = 20ms;  // for the cycles that get no answer
+  Cell cell(s);
+  ASSERT_EQ(cell.run(5, Cell::hold), abb::ReceiveStatus::kOk);
+  const abb::EgmServerStatistics before = cell.server.statistics();
+  cell.emulator.inject(f.fault, f.count, f.value);
+  // A late or missing message is fine; only a gap over 100 ms is a silence.
+  for (int i = 0; i < 40; ++i) cell.run(1, Cell::hold, 100ms);
+  const abb::EgmServerStatistics after = cell.server.statistics();
+  EXPECT_EQ(after.*(f.counter) - before.*(f.counter), f.expected);
+  EXPECT_TRUE(cell.emulator.status().session_running);          // none of these ends the session
+  EXPECT_EQ(cell.run(5, Cell::hold), abb::ReceiveStatus::kOk);  // and the exchange goes on
+}
+
+INSTANTIATE_TEST_SUITE_P(Injected, EgmEmulatorFault,
+                         ::testing::Values(FaultCase{"Drop", sim::EgmFault::kDrop, 3, 0,
+                                                     &abb::EgmServerStatistics::lost, 3},
+                                           FaultCase{"Duplicate", sim::EgmFault::kDuplicate, 2, 0,
+                                                     &abb::EgmServerStatistics::duplicates, 2},
+                                           FaultCase{"Reorder", sim::EgmFault::kReorder, 1, 0,
+                                                     &abb::EgmServerStatistics::out_of_order, 1},
+                                           FaultCase{"Corrupt", sim::EgmFault::kCorrupt, 2, 0,
+                                                     &abb::EgmServerStatistics::malformed, 2},
+                                           FaultCase{"ForeignSource", sim::EgmFault::kForeignSource,
+                                                     2, 0, &abb::EgmServerStatistics::foreign, 2},
+                                           FaultCase{"FreezeSeqno", sim::EgmFault::kFreezeSeqno, 3,
+                                                     0, &abb::EgmServerStatistics::duplicates, 3},
+                                           FaultCase{"JumpTime", sim::EgmFault::kJumpTime, 1, 500,
+                                                     &abb::EgmServerStatistics::time_jumps, 1},
+                                           FaultCase{"Silence", sim::EgmFault::kSilence, 25, 0,
+                                                     &abb::EgmServerStatistics::silences, 1},
+                                           FaultCase{"Delay", sim::EgmFault::kDelay, 1, 300,
+                                                     &abb::EgmServerStatistics::silences, 1}),
+                         [](const ::testing::TestParamInfo<FaultCase>& info) {
+                           return std::string(info.param.name);
+                         });
+
+TEST(EgmEmulator, IgnoredRepliesLeaveTheReferenceAlone) {
+  sim::EgmEmulatorSettings s = lock_step();
+  s.lock_step_reply_timeout = 20ms;
+  Cell cell(s);
+  ASSERT_EQ(cell.run(3, Cell::hold), abb::ReceiveStatus::kOk);
+  cell.emulator.inject(sim::EgmFault::kIgnoreReplies, 4);
+  ASSERT_EQ(cell.run(10, Cell::hold), abb::ReceiveStatus::kOk);
+  // Lock step: the next message goes out once the last answer has been handled.
+  ASSERT_EQ(cell.server.receive(cell.m, 500ms), abb::ReceiveStatus::kOk);
+  const sim::EgmEmulatorStatus st = cell.emulator.status();
+  EXPECT_EQ(st.unanswered_cycles, 4u);
+  EXPECT_EQ(st.replies, 13u - 4u);
+}
+
+TEST(EgmEmulator, RealTimeClockKeepsFourMillisecondsPerSeqno) {
+  sim::EgmEmulatorSettings s;
+  s.clock = sim::ClockMode::kRealTime;
+  Cell cell(s);
+  ASSERT_EQ(cell.run(50, Cell::hold), abb::ReceiveStatus::kOk);
+  for (std::size_t k = 1; k < cell.seen.size(); ++k) {
+    const std::uint32_t dseq = cell.seen[k].seqno - cell.seen[k - 1].seqno;
+    EXPECT_GE(dseq, 1u);
+    EXPECT_EQ(cell.seen[k].tm_ms - cell.seen[k - 1].tm_ms, 4u * dseq);
+  }
+}
+
+TEST(EgmEmulator, BadSettingsThrow) {
+  sim::EgmEmulatorSettings s;
+  s.cycle_s = 0.0;
+  EXPECT_THROW(sim::EgmEmulator{s}, std::invalid_argument);
+  s = sim::EgmEmulatorSettings{};
+  s.sensor_address = "localhost";
+  EXPECT_THROW(sim::EgmEmulator{s}, std::invalid_argument);
+  sim::FirstOrderPlantSettings p;
+  p.gain_per_s = -1.0;
+  EXPECT_THROW(sim::FirstOrderPlant{p}, std::invalid_argument);
+}
+
+}  // namespace

@@ -1,0 +1,191 @@
+// RwsClient against the RWS emulator: digest authentication, cookies, clear errors, and the
+// StateMachine Add-In start/stop sequence driving the EGM emulator.
+#include <gtest/gtest.h>
+#include <stdlib.h>
+
+#include <chrono>
+#include <thread>
+
+#include "hfvc/abb/egm_server.hpp"
+#include "hfvc/abb/rws_client.hpp"
+#include "hfvc/sim/abb/robot_emulator.hpp"
+
+namespace {
+
+using hfvc::abb::RwsClient;
+using hfvc::abb::RwsError;
+using hfvc::abb::RwsErrorKind;
+using hfvc::abb::RwsSettings;
+namespace sim = hfvc::sim::abb;
+using namespace std::chrono_literals;
+
+RwsSettings client_for(std::uint16_t port) {
+  RwsSettings s;
+  s.host = "127.0.0.1";
+  s.port = port;
+  return s;
+}
+
+template <typename F>
+RwsError expect_rws_error(F&& f) {
+  try {
+    f();
+  } catch (const RwsError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "expected an RwsError";
+  return RwsError(RwsErrorKind::kTransport, "none");
+}
+
+TEST(RwsClient, DigestAuthenticationThenCookieSession) {
+  sim::RwsServer server(sim::RwsServerSettings{});
+  RwsClient client(client_for(server.port()));
+  EXPECT_EQ(client.operation_mode(), hfvc::abb::OperationMode::kAuto);
+  EXPECT_EQ(client.controller_state(), hfvc::abb::ControllerState::kMotorsOff);
+  EXPECT_EQ(client.rapid_execution(), hfvc::abb::RapidExecution::kStopped);
+  EXPECT_EQ(client.read_signal("EGM_STOP"), "0");
+  const auto stats = server.statistics();
+  EXPECT_EQ(stats.digest_logins, 1u);  // one login; the cookie carries the session after it
+  EXPECT_GE(stats.challenges, 1u);
+  EXPECT_GE(stats.cookie_requests, 3u);
+}
+
+TEST(RwsClient, WrongPasswordIsAClearAuthenticationError) {
+  sim::RwsServer server(sim::RwsServerSettings{});
+  RwsSettings s = client_for(server.port());
+  s.password = "not-the-password";
+  RwsClient client(s);
+  const RwsError e = expect_rws_error([&] { client.operation_mode(); });
+  EXPECT_EQ(e.kind(), RwsErrorKind::kAuthentication);
+  const std::string what = e.what();
+  EXPECT_NE(what.find("refused the credentials (HTTP 401"), std::string::npos) << what;
+  EXPECT_NE(what.find("HFVC_RWS_USER"), std::string::npos);
+  EXPECT_EQ(what.find("not-the-password"), std::string::npos) << "password leaked: " << what;
+  EXPECT_EQ(server.statistics().digest_logins, 0u);
+}
+
+TEST(RwsClient, RefusedCredentialsFault) {
+  sim::RwsServer server(sim::RwsServerSettings{});
+  RwsClient client(client_for(server.port()));
+  EXPECT_EQ(client.operation_mode(), hfvc::abb::OperationMode::kAuto);
+  server.set_refuse_credentials(true);
+  EXPECT_EQ(expect_rws_error([&] { client.operation_mode(); }).kind(),
+            RwsErrorKind::kAuthentication);
+}
+
+TEST(RwsClient, CredentialsFromTheEnvironment) {
+  sim::RwsServerSettings ss;
+  ss.user = "operator";
+  ss.password = "s3cret";
+  sim::RwsServer server(ss);
+  RwsSettings s = client_for(server.port());
+  ::setenv("HFVC_RWS_USER", "operator", 1);
+  ::setenv("HFVC_RWS_PASSWORD", "s3cret", 1);
+  hfvc::abb::apply_rws_credentials_from_environment(s);
+  ::unsetenv("HFVC_RWS_USER");
+  ::unsetenv("HFVC_RWS_PASSWORD");
+  EXPECT_EQ(s.user, "operator");
+  RwsClient client(s);
+  EXPECT_EQ(client.operation_mode(), hfvc::abb::OperationMode::kAuto);
+}
+
+TEST(RwsClient, NotInAutoIsAClearError) {
+  sim::RwsServerSettings ss;
+  ss.operation_mode = "MANR";
+  sim::RwsServer server(ss);
+  RwsClient client(client_for(server.port()));
+  const RwsError e = expect_rws_error([&] { client.start_egm_session(); });
+  EXPECT_EQ(e.kind(), RwsErrorKind::kNotAuto);
+  EXPECT_NE(std::string(e.what()).find("operator mode MANR"), std::string::npos) << e.what();
+  EXPECT_FALSE(server.rapid_running());
+}
+
+TEST(RwsClient, NoControllerIsATransportError) {
+  std::uint16_t port = 0;
+  {
+    sim::RwsServer server(sim::RwsServerSettings{});
+    port = server.port();
+  }
+  RwsClient client(client_for(port));
+  const RwsError e = expect_rws_error([&] { client.operation_mode(); });
+  EXPECT_EQ(e.kind(), RwsErrorKind::kTransport);
+  EXPECT_NE(std::string(e.what()).find("GET http://127.0.0.1:" + std::to_string(port) +
+                                       "/rw/panel/opmode failed"),
+            std::string::npos)
+      << e.what();
+}
+
+TEST(RwsClient, RejectedAndUnconfirmedSignalWrites) {
+  sim::RwsServer server(sim::RwsServerSettings{});
+  RwsClient client(client_for(server.port()));
+  server.ignore_signal_writes(2);  // two writes lost: the third attempt confirms
+  client.set_signal_confirmed("EGM_STOP", "1");
+  EXPECT_EQ(server.signal("EGM_STOP"), "1");
+  server.ignore_signal_writes(100);
+  const RwsError e = expect_rws_error([&] { client.set_signal_confirmed("EGM_STOP", "0"); });
+  EXPECT_EQ(e.kind(), RwsErrorKind::kNotConfirmed);
+  EXPECT_NE(std::string(e.what()).find("after 5 writes"), std::string::npos) << e.what();
+  server.ignore_signal_writes(0);
+  server.set_deny_signal_writes(true);
+  const RwsError denied = expect_rws_error([&] { client.write_signal("EGM_STOP", "0"); });
+  EXPECT_EQ(denied.kind(), RwsErrorKind::kRejected);
+  EXPECT_NE(std::string(denied.what()).find("HTTP 403"), std::string::npos) << denied.what();
+  EXPECT_NE(std::string(denied.what()).find("access denied"), std::string::npos);
+  EXPECT_THROW(client.read_signal("bad name"), std::invalid_argument);
+}
+
+TEST(RwsClient, FullStartAndStopSequenceDrivesTheEgmSession) {
+  hfvc::abb::EgmServerSettings es;
+  es.bind_address = "127.0.0.1";
+  es.port = 0;
+  es.robot_address = "127.0.0.1";
+  hfvc::abb::EgmServer egm(es);
+  sim::EgmEmulatorSettings emu;
+  emu.sensor_port = egm.port();
+  emu.clock = sim::ClockMode::kLockStep;
+  sim::RobotEmulator robot(emu, sim::RwsServerSettings{});
+
+  RwsClient client(client_for(robot.rws().port()));
+  hfvc::abb::EgmRobotMessage m;
+  EXPECT_EQ(egm.receive(m, 50ms), hfvc::abb::ReceiveStatus::kTimeout);  // nothing before RWS
+  client.start_egm_session();
+  EXPECT_TRUE(robot.rws().motors_on());
+  EXPECT_TRUE(robot.rws().rapid_running());
+  EXPECT_EQ(robot.rws().signal("EGM_START_POSE"), "1");
+  for (int i = 0; i < 20; ++i) {
+    ASSERT_EQ(egm.receive(m, 500ms), hfvc::abb::ReceiveStatus::kOk);
+    EXPECT_TRUE(hfvc::abb::accepts_guidance(m));
+    hfvc::abb::EgmPoseCommand hold;
+    hold.wobj_T_tool = *m.wobj_T_tool;
+    ASSERT_EQ(egm.send(hold), hfvc::abb::SendStatus::kOk);
+  }
+  client.stop_egm_session();
+  EXPECT_FALSE(robot.rws().rapid_running());
+  EXPECT_EQ(robot.rws().signal("EGM_STOP"), "1");
+  // The final EgmRobot reports the stop; then the robot is silent.
+  hfvc::abb::ReceiveStatus r;
+  while ((r = egm.receive(m, 200ms)) == hfvc::abb::ReceiveStatus::kOk &&
+         m.mci_state == hfvc::abb::MciState::kRunning) {
+    hfvc::abb::EgmPoseCommand hold;
+    hold.wobj_T_tool = *m.wobj_T_tool;
+    egm.send(hold);
+  }
+  ASSERT_EQ(r, hfvc::abb::ReceiveStatus::kOk);
+  EXPECT_EQ(m.mci_state, hfvc::abb::MciState::kStopped);
+  EXPECT_EQ(egm.receive(m, 100ms), hfvc::abb::ReceiveStatus::kSilent);
+  EXPECT_EQ(robot.egm().status().last_end, sim::SessionEnd::kStopped);
+}
+
+TEST(RwsClient, SetUpRejectsBadSettings) {
+  RwsSettings s;
+  s.host.clear();
+  EXPECT_THROW(RwsClient{s}, std::invalid_argument);
+  s = RwsSettings{};
+  s.timeout = 0ms;
+  EXPECT_THROW(RwsClient{s}, std::invalid_argument);
+  s = RwsSettings{};
+  s.start_signal = "EGM START";
+  EXPECT_THROW(RwsClient{s}, std::invalid_argument);
+}
+
+}  // namespace
