@@ -1,0 +1,40 @@
+# hfvc::ati: the ATI Mini-40 drivers (Net F/T RDT over UDP, NETCANOEM over a CAN transport),
+# the ForceSensor interface and tool compensation.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)  # Net F/T configuration page
+add_library(hfvc_ati
+  src/force_sensor.cpp
+  src/rdt_codec.cpp
+  src/rdt_sensor.cpp
+  src/netft_config.cpp
+  src/udp_socket.cpp
+  src/can_frame.cpp
+  src/udp_can_transport.cpp
+  src/socketcan_transport.cpp
+  src/netcanoem_codec.cpp
+  src/netcanoem_sensor.cpp)
+add_library(hfvc::ati ALIAS hfvc_ati)
+set_target_properties(hfvc_ati PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(hfvc_ati PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(hfvc_ati PUBLIC hfvc::hfvc Threads::Threads PRIVATE PkgConfig::HTTPLIB)
+hfvc_set_warnings(hfvc_ati)
+# Installed as hfvc::ati (install(TARGETS ... EXPORT hfvc-targets) inside the helper).
+hfvc_install_component(hfvc_ati ati PKG_CONFIG "HTTPLIB cpp-httplib")
+install(DIRECTORY include/hfvc/ati DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hfvc)
+
+# libFuzzer targets for the RDT and CAN decoders (clang only): see docs/sensors.md.
+if(HFVC_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "HFVC_BUILD_FUZZERS needs clang (CMAKE_CXX_COMPILER=clang++)")
+  endif()
+  foreach(fuzzer fuzz_rdt_decode fuzz_can_decode)
+    add_executable(${fuzzer} fuzz/${fuzzer}.cpp src/rdt_codec.cpp src/can_frame.cpp
+      src/netcanoem_codec.cpp)
+    target_include_directories(${fuzzer} PRIVATE include src)
+    target_link_libraries(${fuzzer} PRIVATE hfvc::hfvc)
+    target_compile_options(${fuzzer} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(${fuzzer} PRIVATE -fsanitize=fuzzer,address,undefined)
+  endforeach()
+endif()

@@ -1,0 +1,115 @@
+/// @file
+/// @brief The ForceSensor interface: a producer thread publishes stamped wrenches, the control
+/// loop reads the newest one lock-free.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+
+#include "hfvc/ati/seqlock.hpp"
+#include "hfvc/ati/spsc_ring.hpp"
+#include "hfvc/ati/wrench_sample.hpp"
+
+namespace hfvc::ati {
+
+/// Checks every ForceSensor applies to what it publishes and to what it hands out.
+struct SampleCheckSettings {
+  /// read_latest() reports kStale when the newest sample is older than this, s (controller.md
+  /// section 7: reject samples older than 2-3 ms).
+  double stale_after_s = 0.003;
+  /// Dead-stream detector (the authors' heuristic, controller.md section 6): a sample is frozen
+  /// when sum|dF| + 10 sum|dT| <= dead_stream_threshold (N) for dead_stream_count consecutive
+  /// samples. 40 samples at 1 kHz is the authors' 10 reads at 250 Hz. 0 disables the detector.
+  double dead_stream_threshold = 0.01;
+  int dead_stream_count = 40;
+
+  /// @throws std::invalid_argument naming the bad field.
+  void validate() const;
+};
+
+/// Counters since start(); a consistent-enough snapshot of relaxed atomics.
+struct SensorStats {
+  std::uint64_t samples = 0;        ///< samples published
+  std::uint64_t lost = 0;           ///< RDT sequence gaps; CAN requests with no complete reply
+  std::uint64_t out_of_order = 0;   ///< RDT datagrams older than the newest one (dropped)
+  std::uint64_t malformed = 0;      ///< datagrams/frames of the wrong size or identifier (dropped)
+  std::uint64_t status_errors = 0;  ///< published samples whose status word reports an error
+  std::uint64_t saturated = 0;      ///< published samples with a saturated gauge
+  std::uint64_t frozen = 0;         ///< published samples flagged by the dead-stream detector
+  std::uint64_t timeouts = 0;       ///< receive waits that ended with no data
+  double rate_hz = 0.0;             ///< achieved rate: (samples - 1) / (last - first stamp)
+
+  /// Samples missed or unusable: lost + out_of_order + malformed + status_errors + saturated +
+  /// frozen. (Timeouts are waits, not samples: over CAN each one is already a lost sample.)
+  std::uint64_t errors() const noexcept {
+    return lost + out_of_order + malformed + status_errors + saturated + frozen;
+  }
+};
+
+/// Base of every force/torque sensor driver (and of simulated sensors). A driver's own thread
+/// decodes samples and calls publish(); any thread reads the newest sample with read_latest().
+class ForceSensor {
+ public:
+  /// @throws std::invalid_argument if @p checks is invalid.
+  explicit ForceSensor(const SampleCheckSettings& checks);
+  virtual ~ForceSensor() = default;
+  ForceSensor(const ForceSensor&) = delete;
+  ForceSensor& operator=(const ForceSensor&) = delete;
+
+  /// Set-up: connect, handshake and start the producer thread. Returns once the first sample
+  /// has arrived. @throws std::runtime_error naming what failed (e.g. the sensor does not answer).
+  virtual void start() = 0;
+  /// Stops the producer thread (and the sensor's streaming). Idempotent.
+  virtual void stop() noexcept = 0;
+
+  /// Hot path: copies the newest sample into @p out (with its age) and says whether it is
+  /// usable. Real-time safe: lock-free, no allocation, no throw. Precedence when several
+  /// conditions hold: device error, saturated, frozen, stale.
+  SensorStatus read_latest(WrenchSample& out) const noexcept;
+
+  /// Counters since the last start().
+  SensorStats stats() const noexcept;
+
+  /// Hands every published sample to @p log as well (for printing or logging off the control
+  /// thread); nullptr detaches. Call only while stopped. The ring must outlive the sensor's run.
+  void set_sample_log(SpscRing<WrenchSample>* log) noexcept { log_ = log; }
+
+ protected:
+  /// Producer thread only. Runs the dead-stream detector (sets kFlagFrozen), counts the flags,
+  /// stores the sample for readers and pushes it to the log. Real-time safe.
+  void publish(WrenchSample& sample) noexcept;
+  /// Producer thread only: clears the counters and the detector before a new run.
+  void reset_counters() noexcept;
+
+  std::atomic<std::uint64_t> lost_{0};
+  std::atomic<std::uint64_t> out_of_order_{0};
+  std::atomic<std::uint64_t> malformed_{0};
+  std::atomic<std::uint64_t> timeouts_{0};
+
+ private:
+  struct Packed {
+    double S_w[6];
+    std::uint32_t sequence;
+    std::uint32_t device_status;
+    std::uint32_t flags;
+    std::uint32_t reserved;
+    std::int64_t stamp_ns;
+  };
+
+  SampleCheckSettings checks_;
+  SeqLock<Packed> latest_;
+  SpscRing<WrenchSample>* log_ = nullptr;
+  Vector6d previous_S_w_ = Vector6d::Zero();
+  int unchanged_count_ = 0;
+  std::atomic<std::uint64_t> samples_{0};
+  std::atomic<std::uint64_t> status_errors_{0};
+  std::atomic<std::uint64_t> saturated_{0};
+  std::atomic<std::uint64_t> frozen_{0};
+  std::atomic<std::int64_t> first_stamp_ns_{0};
+  std::atomic<std::int64_t> last_stamp_ns_{0};
+};
+
+/// Now on the clock samples are stamped with (CLOCK_MONOTONIC), ns.
+std::int64_t monotonic_now_ns() noexcept;
+
+}  // namespace hfvc::ati

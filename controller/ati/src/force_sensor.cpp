@@ -1,0 +1,108 @@
+#include "hfvc/ati/force_sensor.hpp"
+
+#include <cmath>
+#include <ctime>
+#include <stdexcept>
+#include <string>
+
+namespace hfvc::ati {
+
+void SampleCheckSettings::validate() const {
+  if (!(stale_after_s > 0.0) || !std::isfinite(stale_after_s)) {
+    throw std::invalid_argument("SampleCheckSettings: stale_after_s must be > 0 s, got " +
+                                std::to_string(stale_after_s));
+  }
+  if (!(dead_stream_threshold >= 0.0) || !std::isfinite(dead_stream_threshold)) {
+    throw std::invalid_argument("SampleCheckSettings: dead_stream_threshold must be >= 0");
+  }
+  if (dead_stream_count < 0) {
+    throw std::invalid_argument("SampleCheckSettings: dead_stream_count must be >= 0 (0 = off)");
+  }
+}
+
+std::int64_t monotonic_now_ns() noexcept {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
+
+ForceSensor::ForceSensor(const SampleCheckSettings& checks) : checks_(checks) {
+  checks_.validate();
+}
+
+SensorStatus ForceSensor::read_latest(WrenchSample& out) const noexcept {
+  Packed packed{};
+  if (latest_.version() == 0) return SensorStatus::kNoSample;
+  if (!latest_.load(packed)) return SensorStatus::kBusy;
+  for (int i = 0; i < 6; ++i) out.S_w[i] = packed.S_w[i];
+  out.sequence = packed.sequence;
+  out.device_status = packed.device_status;
+  out.flags = packed.flags;
+  out.stamp_ns = packed.stamp_ns;
+  out.age_s = static_cast<double>(monotonic_now_ns() - packed.stamp_ns) * 1e-9;
+  if (packed.flags & kFlagStatusError) return SensorStatus::kDeviceError;
+  if (packed.flags & kFlagSaturated) return SensorStatus::kSaturated;
+  if (packed.flags & kFlagFrozen) return SensorStatus::kFrozen;
+  if (out.age_s > checks_.stale_after_s) return SensorStatus::kStale;
+  return SensorStatus::kOk;
+}
+
+SensorStats ForceSensor::stats() const noexcept {
+  SensorStats s;
+  s.samples = samples_.load(std::memory_order_relaxed);
+  s.lost = lost_.load(std::memory_order_relaxed);
+  s.out_of_order = out_of_order_.load(std::memory_order_relaxed);
+  s.malformed = malformed_.load(std::memory_order_relaxed);
+  s.status_errors = status_errors_.load(std::memory_order_relaxed);
+  s.saturated = saturated_.load(std::memory_order_relaxed);
+  s.frozen = frozen_.load(std::memory_order_relaxed);
+  s.timeouts = timeouts_.load(std::memory_order_relaxed);
+  const std::int64_t span_ns = last_stamp_ns_.load(std::memory_order_relaxed) -
+                               first_stamp_ns_.load(std::memory_order_relaxed);
+  if (s.samples > 1 && span_ns > 0) {
+    s.rate_hz = static_cast<double>(s.samples - 1) / (static_cast<double>(span_ns) * 1e-9);
+  }
+  return s;
+}
+
+void ForceSensor::publish(WrenchSample& sample) noexcept {
+  if (checks_.dead_stream_count > 0) {
+    const Vector6d d = sample.S_w - previous_S_w_;
+    const double change = d.head<3>().cwiseAbs().sum() + 10.0 * d.tail<3>().cwiseAbs().sum();
+    const bool first = samples_.load(std::memory_order_relaxed) == 0;
+    unchanged_count_ =
+        (!first && change <= checks_.dead_stream_threshold) ? unchanged_count_ + 1 : 0;
+    previous_S_w_ = sample.S_w;
+    if (unchanged_count_ >= checks_.dead_stream_count) sample.flags |= kFlagFrozen;
+  }
+  if (sample.flags & kFlagStatusError) status_errors_.fetch_add(1, std::memory_order_relaxed);
+  if (sample.flags & kFlagSaturated) saturated_.fetch_add(1, std::memory_order_relaxed);
+  if (sample.flags & kFlagFrozen) frozen_.fetch_add(1, std::memory_order_relaxed);
+
+  Packed packed{};
+  for (int i = 0; i < 6; ++i) packed.S_w[i] = sample.S_w[i];
+  packed.sequence = sample.sequence;
+  packed.device_status = sample.device_status;
+  packed.flags = sample.flags;
+  packed.stamp_ns = sample.stamp_ns;
+  latest_.store(packed);
+
+  if (samples_.fetch_add(1, std::memory_order_relaxed) == 0) {
+    first_stamp_ns_.store(sample.stamp_ns, std::memory_order_relaxed);
+  }
+  last_stamp_ns_.store(sample.stamp_ns, std::memory_order_relaxed);
+  if (log_ != nullptr) log_->push(sample);
+}
+
+void ForceSensor::reset_counters() noexcept {
+  for (auto* counter : {&lost_, &out_of_order_, &malformed_, &timeouts_, &samples_, &status_errors_,
+                        &saturated_, &frozen_}) {
+    counter->store(0, std::memory_order_relaxed);
+  }
+  first_stamp_ns_.store(0, std::memory_order_relaxed);
+  last_stamp_ns_.store(0, std::memory_order_relaxed);
+  unchanged_count_ = 0;
+  previous_S_w_.setZero();
+}
+
+}  // namespace hfvc::ati

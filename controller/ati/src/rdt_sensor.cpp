@@ -1,0 +1,156 @@
+#include "hfvc/ati/rdt_sensor.hpp"
+
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "text.hpp"
+#include "udp_socket.hpp"
+
+namespace hfvc::ati {
+namespace {
+
+constexpr std::size_t kDatagramCapacity = 1500;
+/// Consecutive out-of-order records after which the driver accepts the new sequence.
+constexpr int kResyncAfter = 16;
+
+void require_positive(double value, const char* name) {
+  if (!(value > 0.0) || !std::isfinite(value)) {
+    throw std::invalid_argument(std::string("RdtSettings: ") + name + " must be > 0, got " +
+                                std::to_string(value));
+  }
+}
+
+}  // namespace
+
+void RdtSettings::validate() const {
+  if (host.empty()) throw std::invalid_argument("RdtSettings: host is empty");
+  if (port == 0) throw std::invalid_argument("RdtSettings: port must be nonzero");
+  if (counts_source == CountsSource::kConfigured) {
+    require_positive(counts.counts_per_force, "counts.counts_per_force");
+    require_positive(counts.counts_per_torque, "counts.counts_per_torque");
+  }
+  if (counts_source == CountsSource::kSensor && http_port == 0) {
+    throw std::invalid_argument("RdtSettings: http_port must be nonzero");
+  }
+  if (start_attempts < 1) throw std::invalid_argument("RdtSettings: start_attempts must be >= 1");
+  require_positive(start_attempt_timeout_s, "start_attempt_timeout_s");
+  require_positive(receive_timeout_s, "receive_timeout_s");
+  checks.validate();
+}
+
+RdtSensor::RdtSensor(const RdtSettings& settings)
+    : ForceSensor(settings.checks), settings_(settings) {
+  settings_.validate();
+  counts_ = settings_.counts;
+}
+
+RdtSensor::~RdtSensor() {
+  stop();
+}
+
+void RdtSensor::start() {
+  if (running_.load()) throw std::runtime_error("RdtSensor::start: already running");
+  if (settings_.counts_source == CountsSource::kSensor) {
+    counts_ = fetch_netft_counts(settings_.host, settings_.http_port, 1.0);
+  }
+  socket_ = std::make_unique<detail::UdpSocket>(settings_.host, settings_.port);
+  reset_counters();
+  have_sequence_ = false;
+  consecutive_old_ = 0;
+
+  const auto timeout_ns = static_cast<std::int64_t>(settings_.start_attempt_timeout_s * 1e9);
+  std::array<std::uint8_t, kDatagramCapacity> buffer{};
+  for (int attempt = 0; attempt < settings_.start_attempts; ++attempt) {
+    send_command(RdtCommand::kStartRealTime);
+    const std::int64_t deadline = monotonic_now_ns() + timeout_ns;
+    for (std::int64_t left = timeout_ns; left > 0; left = deadline - monotonic_now_ns()) {
+      if (socket_->wait_readable(left) != 1) break;
+      const ssize_t size = socket_->receive(buffer.data(), buffer.size());
+      if (size < 0) break;  // e.g. ECONNREFUSED: nobody listens; wait for the next attempt
+      handle_datagram(buffer.data(), static_cast<std::size_t>(size), monotonic_now_ns());
+      if (have_sequence_) {
+        running_.store(true);
+        thread_ = std::thread([this] { run(); });
+        return;
+      }
+    }
+  }
+  socket_.reset();
+  throw std::runtime_error(
+      "RDT sensor " + settings_.host + ":" + std::to_string(settings_.port) +
+      " did not answer: no record after " + std::to_string(settings_.start_attempts) +
+      " start requests (" +
+      detail::short_number(settings_.start_attempts * settings_.start_attempt_timeout_s) + " s)");
+}
+
+void RdtSensor::stop() noexcept {
+  if (!running_.exchange(false)) return;
+  if (thread_.joinable()) thread_.join();
+  send_command(RdtCommand::kStopStreaming);
+  socket_.reset();
+}
+
+bool RdtSensor::send_bias() noexcept {
+  return running_.load() && send_command(RdtCommand::kSetSoftwareBias);
+}
+
+bool RdtSensor::send_command(RdtCommand command) noexcept {
+  if (!socket_) return false;
+  std::array<std::uint8_t, kRdtRequestSize> bytes{};
+  encode_rdt_request(RdtRequest{kRdtCommandHeader, command, 0}, bytes);
+  return socket_->send(bytes.data(), bytes.size());
+}
+
+void RdtSensor::run() noexcept {
+  const auto timeout_ns = static_cast<std::int64_t>(settings_.receive_timeout_s * 1e9);
+  std::array<std::uint8_t, kDatagramCapacity> buffer{};
+  while (running_.load(std::memory_order_relaxed)) {
+    const int ready = socket_->wait_readable(timeout_ns);
+    if (ready == 0) {
+      timeouts_.fetch_add(1, std::memory_order_relaxed);
+      continue;
+    }
+    // Drain everything pending, oldest first, so the last one published is the newest.
+    for (;;) {
+      const ssize_t size = socket_->receive(buffer.data(), buffer.size());
+      if (size < 0) break;
+      handle_datagram(buffer.data(), static_cast<std::size_t>(size), monotonic_now_ns());
+    }
+  }
+}
+
+void RdtSensor::handle_datagram(const std::uint8_t* data, std::size_t size,
+                                std::int64_t stamp_ns) noexcept {
+  RdtRecord record;
+  if (decode_rdt_record(data, size, record) != RdtDecodeStatus::kOk) {
+    malformed_.fetch_add(1, std::memory_order_relaxed);
+    return;
+  }
+  if (have_sequence_) {
+    const auto step = static_cast<std::int32_t>(record.rdt_sequence - last_sequence_);
+    if (step < 1 && ++consecutive_old_ <= kResyncAfter) {
+      out_of_order_.fetch_add(1, std::memory_order_relaxed);
+      return;
+    }
+    // A long run of "old" records means the sensor restarted its sequence: follow it.
+    if (step >= 1) lost_.fetch_add(static_cast<std::uint64_t>(step - 1), std::memory_order_relaxed);
+  }
+  consecutive_old_ = 0;
+  have_sequence_ = true;
+  last_sequence_ = record.rdt_sequence;
+
+  WrenchSample sample;
+  for (int i = 0; i < 3; ++i) {
+    sample.S_w[i] = record.counts[i] / counts_.counts_per_force;
+    sample.S_w[i + 3] = record.counts[i + 3] / counts_.counts_per_torque;
+  }
+  sample.sequence = record.rdt_sequence;
+  sample.device_status = record.status;
+  sample.flags = record.status != 0 ? kFlagStatusError : 0u;
+  sample.stamp_ns = stamp_ns;
+  publish(sample);
+}
+
+}  // namespace hfvc::ati
