@@ -1,0 +1,180 @@
+/// @file
+/// @brief `hfvc_controller`: runs a task on an ABB IRB120 over EGM (and RWS), with an ATI
+/// sensor, through the 250 Hz hybrid admittance controller. See docs/controller.md.
+///
+/// Exit status: 0 clean stop; 1 safety trip, task error or robot lost; 2 cannot start (bad
+/// configuration or command line, refused credentials, robot not in AUTO, sensor silent).
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <exception>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "hfvc/abb/egm_server.hpp"
+#include "hfvc/abb/rws_client.hpp"
+#include "hfvc/ati/netcanoem_sensor.hpp"
+#include "hfvc/ati/rdt_sensor.hpp"
+#include "hfvc/ati/udp_can_transport.hpp"
+#include "hfvc/control/controller_config.hpp"
+#include "hfvc/control/session.hpp"
+#ifdef HFVC_HAVE_BLOCK_TILT
+#include "hfvc/examples/block_tilt_task.hpp"
+#endif
+
+namespace hc = hfvc::control;
+
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+
+extern "C" void on_signal(int) {
+  g_interrupted.store(true);
+}
+
+void say(const std::string& line) {
+  std::fprintf(stderr, "hfvc_controller: %s\n", line.c_str());
+}
+
+std::unique_ptr<hfvc::ati::ForceSensor> make_sensor(const hc::SensorConfig& s) {
+  hfvc::ati::SampleCheckSettings checks;
+  checks.dead_stream_threshold = s.dead_stream_threshold;
+  checks.dead_stream_count = s.dead_stream_count;
+  if (s.kind == hc::SensorKind::kRdt) {
+    hfvc::ati::RdtSettings rdt;
+    rdt.host = s.host;
+    rdt.port = s.port;
+    rdt.counts.counts_per_force = s.counts_per_force;
+    rdt.counts.counts_per_torque = s.counts_per_torque;
+    rdt.checks = checks;
+    return std::make_unique<hfvc::ati::RdtSensor>(rdt);
+  }
+  hfvc::ati::UdpCanSettings udp;
+  udp.host = s.host;
+  udp.port = s.port;
+  hfvc::ati::NetCanOemSettings can;
+  can.checks = checks;
+  return std::make_unique<hfvc::ati::NetCanOemSensor>(
+      std::make_unique<hfvc::ati::UdpCanTransport>(udp), can);
+}
+
+/// The task the configuration names: one of the examples' tasks, or a built-in one.
+std::unique_ptr<hc::Task> make_task(const hc::ControllerConfig& config) {
+#ifdef HFVC_HAVE_BLOCK_TILT
+  if (config.task == "block-tilt")
+    return hfvc::examples::make_block_tilt_task(config.task_parameters);
+#endif
+  if (!config.task_parameters.empty())
+    throw std::invalid_argument("task '" + config.task + "' takes no parameters (got '" +
+                                config.task_parameters.begin()->first + "')");
+  return hc::make_builtin_task(config.task);
+}
+
+int run(const hc::ControllerConfig& config) {
+  hfvc::abb::EgmServerSettings egm_settings;
+  egm_settings.bind_address = config.bind_address;
+  egm_settings.port = config.egm_port;
+  egm_settings.robot_address = config.robot_address;
+  hfvc::abb::EgmServer egm(egm_settings);
+  say("EGM: listening on UDP " + config.bind_address + ":" + std::to_string(egm.port()) +
+      " for the robot at " + config.robot_address);
+
+  std::unique_ptr<hfvc::ati::ForceSensor> sensor;
+  std::optional<hc::SensorWrenchSource> wrench;
+  if (config.sensor.kind != hc::SensorKind::kNone) {
+    sensor = make_sensor(config.sensor);
+    say(std::string("sensor: starting ") + hc::to_string(config.sensor.kind) + " at " +
+        config.sensor.host + ":" + std::to_string(config.sensor.port));
+    sensor->start();
+    wrench.emplace(*sensor, hfvc::ati::ToolCompensation(config.sensor.tool));
+  }
+  std::unique_ptr<hc::Task> task = make_task(config);
+  hc::ExecutorSettings exec = config.executor;
+  if (config.use_rws) exec.finish_after_hold_cycles = 0;  // RWS ends the session, then finish()
+  hc::Executor executor(exec, egm, wrench ? &*wrench : nullptr, *task);
+
+  std::unique_ptr<hfvc::abb::RwsClient> rws;
+  if (config.use_rws) rws = std::make_unique<hfvc::abb::RwsClient>(config.rws);
+  std::unique_ptr<hc::CsvLog> log;
+  if (!config.log_path.empty()) log = std::make_unique<hc::CsvLog>(config.log_path);
+
+  say(std::string("task '") + task->name() + "'" + (rws ? "" : " (no RWS: start RAPID by hand)"));
+  const hc::SessionResult result =
+      hc::run_session(executor, rws.get(), g_interrupted, log.get(), say);
+  if (sensor) sensor->stop();
+  if (!result.report.rt_message.empty()) say("real time: " + result.report.rt_message);
+  say(result.message);
+  const auto& e = result.report.egm;
+  say("EGM: " + std::to_string(e.accepted) + " accepted, " + std::to_string(e.foreign) +
+      " foreign, " + std::to_string(e.malformed) + " malformed, " + std::to_string(e.duplicates) +
+      " duplicate, " + std::to_string(e.out_of_order) + " out of order, " + std::to_string(e.lost) +
+      " lost");
+  if (log) say("log: " + std::to_string(log->lines()) + " lines in " + config.log_path);
+  return result.exit_code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"hfvc_controller: hybrid force-velocity control of an ABB IRB120 over EGM",
+               "hfvc_controller"};
+  std::string config_path, robot_address, task, log_path;
+  int egm_port = -1, rws_port = -1;
+  bool no_rws = false, no_sensor = false;
+  double duration_s = -1;
+  long long cycles = -1;
+  app.add_option("--config", config_path, "YAML configuration (default: built-in defaults)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--robot-address", robot_address, "IPv4 address of the robot controller");
+  app.add_option("--egm-port", egm_port, "local UDP port for EGM (default 6510)")
+      ->check(CLI::Range(0, 65535));
+  app.add_option("--rws-port", rws_port, "RWS HTTP port of the robot (default 80)")
+      ->check(CLI::Range(1, 65535));
+  app.add_flag("--no-rws", no_rws, "EGM only: the RAPID program is started by hand");
+  app.add_flag("--no-sensor", no_sensor, "run without a force sensor (tasks without force axes)");
+  app.add_option("--task", task, "task to run (hold, block-tilt)");
+  app.add_option("--duration", duration_s, "stop cleanly after S seconds of robot time")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--cycles", cycles, "stop cleanly after N control cycles")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--log", log_path, "CSV log file, one line per cycle");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+
+  try {
+    hc::ControllerConfig config =
+        config_path.empty() ? hc::ControllerConfig{} : hc::load_controller_config(config_path);
+    if (!robot_address.empty()) {
+      if (config.rws.host == config.robot_address) config.rws.host = robot_address;
+      config.robot_address = robot_address;
+    }
+    if (egm_port >= 0) config.egm_port = static_cast<std::uint16_t>(egm_port);
+    if (rws_port >= 0) config.rws.port = static_cast<std::uint16_t>(rws_port);
+    if (no_rws) config.use_rws = false;
+    if (no_sensor) {
+      config.sensor.kind = hc::SensorKind::kNone;
+      config.executor.loop.use_wrench = false;
+    }
+    if (!task.empty()) config.task = task;
+    if (duration_s >= 0) config.executor.max_duration_s = duration_s;
+    if (cycles >= 0) config.executor.max_cycles = static_cast<std::uint64_t>(cycles);
+    if (!log_path.empty()) config.log_path = log_path;
+    hfvc::abb::apply_rws_credentials_from_environment(config.rws);
+    config.validate();
+
+    struct sigaction action {};
+    action.sa_handler = on_signal;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, nullptr);
+    sigaction(SIGTERM, &action, nullptr);
+    return run(config);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hfvc_controller: error: %s\n", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,95 @@
+/// @file
+/// @brief One full control step: watchdogs and input checks, the admittance law, then the
+/// command safety stages. What the EGM thread runs between receive and send.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "hfvc/control/admittance.hpp"
+#include "hfvc/control/safety.hpp"
+
+namespace hfvc::control {
+
+/// One robot datagram, decoded to SI (tool pose in the work-object frame W).
+struct RobotInput {
+  Eigen::Isometry3d W_T_tool = Eigen::Isometry3d::Identity();
+  std::uint32_t tm_ms = 0;  ///< the robot's clock (EGM header tm) [ms]
+  bool session_ok = true;   ///< motors on, MCI running, RAPID running
+};
+
+/// The newest wrench sample, tool-compensated: the environment's wrench on the tool, tool frame.
+struct WrenchInput {
+  Vector6d T_w_ext = Vector6d::Zero();  ///< [N, Nm]
+  std::uint64_t sequence = 0;           ///< increases with every new sample
+  bool ok = true;                       ///< false when the sensor reports an error status
+};
+
+struct ControlLoopSettings {
+  AdmittanceSettings admittance;
+  SafetyLimits limits;
+  /// false: run without a force sensor (--no-sensor): the wrench is zero, its checks are off and
+  /// set-points with force axes are refused.
+  bool use_wrench = true;
+};
+
+/// What one step produced.
+struct StepResult {
+  Eigen::Isometry3d W_T_cmd = Eigen::Isometry3d::Identity();  ///< the pose to send
+  ControlStatus status = ControlStatus::kNotActive;
+  Trip trip = Trip::kNone;         ///< the most severe trip of this cycle
+  std::uint32_t trip_mask = 0;     ///< bit (1 << Trip) for every trip of this cycle
+  bool setpoint_rejected = false;  ///< a new set-point was refused; the previous one goes on
+};
+
+/// The control step with its safety pipeline. configure() may throw; activate(), step() and
+/// trip() are noexcept and allocation-free.
+///
+/// Order inside step(): feedback watchdog (robot clock), finite inputs, session state, sensor
+/// status, wrench watchdog, wrench trip, measured workspace; latched stop -> hold pose; new
+/// set-point; force set-point rate limit; admittance update; finite command; command workspace
+/// (hold); velocity limit; step limit.
+class ControlLoop {
+ public:
+  /// @throws std::invalid_argument naming the bad setting.
+  void configure(const ControlLoopSettings& settings);
+  const ControlLoopSettings& settings() const noexcept { return settings_; }
+
+  /// Starts at the measured pose (law reset, watchdogs reset, trips cleared).
+  ControlStatus activate(const RobotInput& robot, const WrenchInput& wrench) noexcept;
+  void deactivate() noexcept { law_.deactivate(); }
+  bool active() const noexcept { return law_.active(); }
+
+  /// One cycle. @param new_setpoint a set-point to take now, or nullptr to keep the current one.
+  const StepResult& step(const RobotInput& robot, const WrenchInput& wrench,
+                         const HybridSetpoint* new_setpoint) noexcept;
+
+  /// Reports a trip found outside the step (e.g. kRobotSilent) so it latches like the others.
+  void trip(Trip trip, const Eigen::Isometry3d& W_T_hold) noexcept;
+
+  bool stopped() const noexcept { return latched_ != Trip::kNone; }
+  Trip latched_trip() const noexcept { return latched_; }
+  const char* stop_reason() const noexcept { return reason_of(latched_); }
+  std::uint64_t trip_count(Trip t) const noexcept { return counts_[static_cast<int>(t)]; }
+  std::uint64_t missed_cycles() const noexcept { return feedback_.missed_cycles(); }
+  const AdmittanceController& law() const noexcept { return law_; }
+  const StepResult& last() const noexcept { return result_; }
+
+ private:
+  void note(Trip t) noexcept;
+  void latch(Trip t, const Eigen::Isometry3d& W_T_hold) noexcept;
+
+  ControlLoopSettings settings_;
+  AdmittanceController law_;
+  FeedbackWatchdog feedback_;
+  WrenchWatchdog wrench_age_;
+  ForceRateLimiter force_rate_;
+  Vector6d a_f_target_ = Vector6d::Zero();
+  Eigen::Isometry3d W_T_safe_ = Eigen::Isometry3d::Identity();  ///< last command sent
+  Eigen::Isometry3d W_T_hold_ = Eigen::Isometry3d::Identity();  ///< held after a latched trip
+  Trip latched_ = Trip::kNone;
+  std::array<std::uint64_t, kTripCount> counts_{};
+  StepResult result_;
+};
+
+}  // namespace hfvc::control

@@ -1,0 +1,149 @@
+/// @file
+/// @brief The executor: the EGM thread (paced by the robot's datagrams: receive, control step,
+/// answer) and the solver thread (task -> Problem -> Solver -> set-point), joined by lock-free
+/// hand-offs; the caller's (supervisor) thread drains the log and ends the session.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <string>
+#include <thread>
+
+#include "hfvc/abb/egm_server.hpp"
+#include "hfvc/control/control_loop.hpp"
+#include "hfvc/control/cycle_stats.hpp"
+#include "hfvc/control/rt_utils.hpp"
+#include "hfvc/control/spsc_ring.hpp"
+#include "hfvc/control/task.hpp"
+#include "hfvc/control/triple_buffer.hpp"
+#include "hfvc/control/wrench_source.hpp"
+#include "hfvc/settings.hpp"
+
+namespace hfvc::control {
+
+struct ExecutorSettings {
+  ControlLoopSettings loop;
+  hfvc::Settings solver;  ///< for the solver thread's hfvc::Solver
+  /// Wall time without a datagram after which the EGM server reports a silent robot (a
+  /// kRobotSilent controlled stop) [ms]. Also the longest the EGM thread waits per receive.
+  std::chrono::milliseconds receive_timeout{200};
+  bool realtime = true;  ///< try SCHED_FIFO / mlockall / affinity on the EGM thread
+  RtOptions rt;
+  double late_budget_us = 1000;        ///< a cycle longer than this counts as late [us]
+  std::size_t log_capacity = 1 << 15;  ///< log records buffered for the supervisor (power of 2)
+  std::uint64_t max_cycles = 0;        ///< stop cleanly after this many cycles (0: no limit)
+  double max_duration_s = 0;           ///< stop cleanly after this robot time (0: no limit)
+  /// After a stop, answer this many cycles with the hold pose, then return by itself (set 0 when
+  /// the supervisor ends the session over RWS and calls finish()).
+  int finish_after_hold_cycles = 50;
+
+  /// @throws std::invalid_argument naming the bad setting.
+  void validate() const;
+};
+
+/// One control cycle, as logged (plain data, copied through the ring).
+struct LogRecord {
+  std::uint64_t cycle = 0;
+  std::uint32_t tm_ms = 0;
+  std::uint32_t seqno = 0;
+  double p_measured[3]{}, q_measured[4]{};  ///< m; w, x, y, z
+  double p_command[3]{}, q_command[4]{};
+  double T_w_ext[6]{};  ///< N, Nm
+  double a_f_set[6]{};  ///< force set-point applied (action coordinates)
+  int n_af = 0;
+  std::uint64_t setpoint_id = 0;
+  ControlStatus status = ControlStatus::kOk;
+  Trip trip = Trip::kNone;
+  std::uint32_t trip_mask = 0;
+  double exec_us = 0;  ///< receive return -> send return [us]
+};
+
+/// Why the executor stopped (or kNone while it runs).
+enum class StopCause { kNone, kUser, kTrip, kTaskFinished, kTaskError, kLimit, kSocketError };
+const char* to_string(StopCause c) noexcept;
+
+struct ExecutorReport {
+  StopCause cause = StopCause::kNone;
+  Trip trip = Trip::kNone;  ///< the latched trip, if any
+  const char* trip_reason = "no trip";
+  std::string task_error;  ///< what the task or the solver set-up threw
+  std::string rt_message;  ///< the EGM thread's real-time set-up
+  CycleStatsSnapshot cycles;
+  std::uint64_t solves = 0, solve_failures = 0, setpoints = 0, rejected_setpoints = 0;
+  std::uint64_t trip_counts[kTripCount]{};
+  std::size_t log_dropped = 0;
+  abb::EgmServerStatistics egm;
+};
+
+/// Runs a task on the robot. Lifecycle: construct (may throw), start(), then from the caller's
+/// thread: drain() periodically, request_stop() or wait for stopping(), end the session
+/// (RWS) and finish(), join(). The EGM thread never allocates, locks, logs or throws.
+class Executor {
+ public:
+  /// @param wrench nullptr runs without a sensor (settings.loop.use_wrench must be false).
+  /// @throws std::invalid_argument on bad settings or a task that needs the missing sensor.
+  Executor(const ExecutorSettings& settings, abb::EgmServer& egm, SensorWrenchSource* wrench,
+           Task& task);
+  ~Executor();
+  Executor(const Executor&) = delete;
+  Executor& operator=(const Executor&) = delete;
+
+  /// Spawns the EGM and solver threads. @throws std::system_error if a thread cannot start.
+  void start();
+  /// Clean stop: the loop switches to the hold set-point. Async-signal-safe (one atomic store).
+  void request_stop() noexcept { stop_requested_.store(true, std::memory_order_relaxed); }
+  /// Ends the EGM thread at once (call once the session is over).
+  void finish() noexcept { finish_.store(true, std::memory_order_relaxed); }
+  bool active() const noexcept { return active_.load(std::memory_order_acquire); }
+  /// A stop (user, trip, task, limit) is in effect; the robot is being held.
+  bool stopping() const noexcept { return cause_.load(std::memory_order_acquire) != 0; }
+  StopCause cause() const noexcept {
+    return static_cast<StopCause>(cause_.load(std::memory_order_acquire));
+  }
+  /// The latched trip's reaction (kNone without one).
+  Reaction reaction() const noexcept {
+    return reaction_of(static_cast<Trip>(trip_.load(std::memory_order_acquire)));
+  }
+  bool finished() const noexcept { return finished_.load(std::memory_order_acquire); }
+  void join();
+
+  /// Supervisor: hands every queued record to @p f (in order). @return the count.
+  template <typename F>
+  std::size_t drain(F&& f) {
+    std::size_t n = 0;
+    LogRecord r;
+    while (log_.pop(r)) f(r), ++n;
+    return n;
+  }
+  const CycleStats& stats() const noexcept { return stats_; }
+  /// Complete after join(); while running, the trip counts, task error and real-time message
+  /// are left empty and the counters may be a cycle apart.
+  ExecutorReport report() const;
+
+ private:
+  void egm_loop() noexcept;
+  void solver_loop() noexcept;
+  void publish(HybridSetpoint& sp) noexcept;
+  void stop_with(StopCause c) noexcept;
+
+  ExecutorSettings settings_;
+  abb::EgmServer& egm_;
+  SensorWrenchSource* wrench_;
+  Task& task_;
+  ControlLoop loop_;
+  CycleStats stats_;
+  SpscRing<LogRecord> log_;
+  TripleBuffer<HybridSetpoint> setpoints_;  ///< solver thread -> EGM thread
+  TripleBuffer<TaskInput> state_;           ///< EGM thread -> solver thread
+  std::thread egm_thread_, solver_thread_;
+  std::atomic<bool> stop_requested_{false}, finish_{false}, finished_{false}, active_{false};
+  std::atomic<int> cause_{0}, trip_{0};
+  std::atomic<std::uint64_t> solves_{0}, solve_failures_{0}, setpoints_published_{0}, rejected_{0};
+  std::uint64_t next_setpoint_id_ = 0;  ///< solver thread
+  std::string task_error_;              ///< solver thread, read after join()
+  std::string rt_message_;              ///< EGM thread, read after join()
+  bool joined_ = false;                 ///< caller's thread
+};
+
+}  // namespace hfvc::control

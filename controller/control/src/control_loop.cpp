@@ -1,0 +1,118 @@
+#include "hfvc/control/control_loop.hpp"
+
+namespace hfvc::control {
+
+void ControlLoop::configure(const ControlLoopSettings& settings) {
+  settings.limits.validate();
+  law_.configure(settings.admittance);
+  settings_ = settings;
+  latched_ = Trip::kNone;
+}
+
+ControlStatus ControlLoop::activate(const RobotInput& robot, const WrenchInput& wrench) noexcept {
+  const ControlStatus status = law_.activate(robot.W_T_tool);
+  if (status != ControlStatus::kOk) return status;
+  feedback_.reset(robot.tm_ms);
+  wrench_age_.reset(wrench.sequence);
+  force_rate_.reset();
+  a_f_target_.setZero();
+  W_T_safe_ = robot.W_T_tool;
+  W_T_hold_ = robot.W_T_tool;
+  latched_ = Trip::kNone;
+  counts_.fill(0);
+  result_ = StepResult{};
+  result_.W_T_cmd = robot.W_T_tool;
+  return ControlStatus::kOk;
+}
+
+void ControlLoop::note(Trip t) noexcept {
+  if (t == Trip::kNone) return;
+  ++counts_[static_cast<int>(t)];
+  result_.trip_mask |= 1u << static_cast<unsigned>(t);
+  if (reaction_of(t) > reaction_of(result_.trip)) result_.trip = t;
+}
+
+void ControlLoop::trip(Trip t, const Eigen::Isometry3d& W_T_hold) noexcept {
+  if (t == Trip::kNone) return;
+  ++counts_[static_cast<int>(t)];
+  latch(t, W_T_hold);
+}
+
+void ControlLoop::latch(Trip t, const Eigen::Isometry3d& W_T_hold) noexcept {
+  if (latched_ == Trip::kNone && reaction_of(t) >= Reaction::kControlledStop) {
+    latched_ = t;
+    W_T_hold_ = is_finite(W_T_hold) ? W_T_hold : W_T_safe_;
+  }
+}
+
+const StepResult& ControlLoop::step(const RobotInput& robot, const WrenchInput& wrench,
+                                    const HybridSetpoint* new_setpoint) noexcept {
+  result_.trip = Trip::kNone;
+  result_.trip_mask = 0;
+  result_.setpoint_rejected = false;
+  if (!law_.active()) {
+    result_.status = ControlStatus::kNotActive;
+    result_.W_T_cmd = is_finite(robot.W_T_tool) ? robot.W_T_tool : W_T_safe_;
+    return result_;
+  }
+  const SafetyLimits& lim = settings_.limits;
+  const double dt = settings_.admittance.dt;
+
+  // Inputs, on the robot's clock.
+  const int elapsed = feedback_.cycles_since(robot.tm_ms, lim.cycle_ms);
+  note(feedback_.update(robot.tm_ms, lim));
+  const bool pose_ok = is_finite(robot.W_T_tool);
+  if (!pose_ok || (settings_.use_wrench && !wrench.T_w_ext.allFinite())) note(Trip::kNonFinite);
+  if (!robot.session_ok) note(Trip::kSessionEnded);
+  if (settings_.use_wrench) {
+    if (!wrench.ok) note(Trip::kSensorFault);
+    note(wrench_age_.update(wrench.sequence, elapsed, lim));
+    if (wrench.T_w_ext.allFinite()) note(check_wrench(wrench.T_w_ext, lim));
+  }
+  if (pose_ok && !inside_workspace(robot.W_T_tool.translation(), lim))
+    note(Trip::kWorkspaceFeedback);
+  latch(result_.trip, pose_ok ? robot.W_T_tool : W_T_safe_);
+  if (stopped()) {
+    result_.status = ControlStatus::kSafetyStop;
+    result_.W_T_cmd = W_T_hold_;
+    W_T_safe_ = W_T_hold_;
+    return result_;
+  }
+
+  // Set-point, then the rate-limited force set-point.
+  if (new_setpoint != nullptr) {
+    const bool refused_force = !settings_.use_wrench && new_setpoint->n_af > 0;
+    if (refused_force || law_.set_setpoint(*new_setpoint) != ControlStatus::kOk)
+      result_.setpoint_rejected = true;
+    else
+      a_f_target_ = new_setpoint->a_f_set;
+  }
+  Vector6d a_f = a_f_target_;
+  const HybridSetpoint& sp = law_.setpoint();
+  note(force_rate_.limit(sp.T_R_a, law_.R_a_inverse(), sp.n_af, a_f, lim, dt));
+  law_.set_force_setpoint(a_f);
+
+  // The law, then the command stages.
+  const Vector6d T_w_ext = settings_.use_wrench ? wrench.T_w_ext : Vector6d::Zero();
+  Eigen::Isometry3d cmd;
+  result_.status = law_.update(robot.W_T_tool, T_w_ext, cmd);
+  if (result_.status != ControlStatus::kOk || !is_finite(cmd)) {
+    note(Trip::kNonFinite);
+    latch(Trip::kNonFinite, robot.W_T_tool);
+    result_.status = ControlStatus::kSafetyStop;
+    result_.W_T_cmd = W_T_hold_;
+    W_T_safe_ = W_T_hold_;
+    return result_;
+  }
+  if (!inside_workspace(cmd.translation(), lim)) {
+    note(Trip::kWorkspaceCommand);
+    cmd = W_T_safe_;
+  }
+  note(limit_velocity(W_T_safe_, cmd, lim, dt));
+  note(limit_step(robot.W_T_tool, cmd, lim));
+  W_T_safe_ = cmd;
+  result_.W_T_cmd = cmd;
+  return result_;
+}
+
+}  // namespace hfvc::control

@@ -1,0 +1,259 @@
+#include "hfvc/control/controller_config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace hfvc::control {
+namespace {
+
+[[noreturn]] void fail(const std::string& origin, const std::string& key, const std::string& what) {
+  throw std::runtime_error(origin + ": " + key + ": " + what);
+}
+
+/// Reads the keys of a map node, rejecting unknown ones.
+class Section {
+ public:
+  Section(const YAML::Node& node, std::string path, std::string origin)
+      : node_(node), path_(std::move(path)), origin_(std::move(origin)) {
+    if (present() && !node_.IsMap()) fail(origin_, path_, "expected a map");
+  }
+  /// Call once every key was read: an unknown key is a typo, not something to ignore.
+  void done() const {
+    if (!present()) return;
+    for (const auto& kv : node_) {
+      const std::string key = kv.first.as<std::string>();
+      if (!used_.count(key)) fail(origin_, name(key), "unknown key");
+    }
+  }
+  Section sub(const std::string& key) {
+    used_.insert(key);
+    return Section(present() ? node_[key] : YAML::Node(), name(key), origin_);
+  }
+  template <typename T>
+  void get(const std::string& key, T& out) {
+    used_.insert(key);
+    if (!present() || !node_[key]) return;
+    try {
+      out = node_[key].as<T>();
+    } catch (const YAML::Exception&) {
+      fail(origin_, name(key), "wrong type");
+    }
+  }
+  template <int N>
+  void get_vec(const std::string& key, Eigen::Matrix<double, N, 1>& out) {
+    used_.insert(key);
+    if (!present() || !node_[key]) return;
+    const YAML::Node n = node_[key];
+    if (!n.IsSequence() || n.size() != static_cast<std::size_t>(N))
+      fail(origin_, name(key), "expected a list of " + std::to_string(N) + " numbers");
+    for (int i = 0; i < N; ++i) {
+      try {
+        out(i) = n[i].as<double>();
+      } catch (const YAML::Exception&) {
+        fail(origin_, name(key), "entry " + std::to_string(i) + " is not a number");
+      }
+    }
+  }
+
+ private:
+  bool present() const { return node_ && !node_.IsNull(); }
+  std::string name(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  YAML::Node node_;
+  std::string path_, origin_;
+  std::set<std::string> used_;
+};
+
+void read_pose(Section s, Eigen::Isometry3d& T) {
+  Eigen::Vector3d p = T.translation();
+  Eigen::Vector4d q(1, 0, 0, 0);
+  const Eigen::Quaterniond q0(T.linear());
+  q << q0.w(), q0.x(), q0.y(), q0.z();
+  s.get_vec<3>("position", p);
+  s.get_vec<4>("quaternion_wxyz", q);
+  T.setIdentity();
+  T.translation() = p;
+  T.linear() = Eigen::Quaterniond(q(0), q(1), q(2), q(3)).normalized().toRotationMatrix();
+  s.done();
+}
+
+}  // namespace
+
+const char* to_string(SensorKind k) noexcept {
+  switch (k) {
+    case SensorKind::kNone:
+      return "none";
+    case SensorKind::kRdt:
+      return "rdt";
+    case SensorKind::kCanUdp:
+      return "can-udp";
+  }
+  return "unknown";
+}
+
+void ControllerConfig::validate() const {
+  executor.validate();
+  executor.loop.admittance.validate();
+  executor.loop.limits.validate();
+  if (robot_address.empty()) throw std::invalid_argument("robot.address must not be empty");
+  if (executor.loop.use_wrench != (sensor.kind != SensorKind::kNone))
+    throw std::invalid_argument("the wrench is used exactly when a sensor is configured");
+}
+
+ControllerConfig parse_controller_config(const std::string& yaml, const std::string& origin) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(origin + ": not valid YAML: " + e.what());
+  }
+  ControllerConfig c;
+  if (!root || root.IsNull()) return c;
+  Section top(root, "", origin);
+  {
+    Section r = top.sub("robot");
+    r.get("address", c.robot_address);
+    r.get("bind_address", c.bind_address);
+    int egm_port = c.egm_port, rws_port = c.rws.port;
+    r.get("egm_port", egm_port);
+    r.get("rws_port", rws_port);
+    if (egm_port < 0 || egm_port > 65535) fail(origin, "robot.egm_port", "must be in 0..65535");
+    if (rws_port < 1 || rws_port > 65535) fail(origin, "robot.rws_port", "must be in 1..65535");
+    c.egm_port = static_cast<std::uint16_t>(egm_port);
+    c.rws.port = static_cast<std::uint16_t>(rws_port);
+    r.done();
+  }
+  c.rws.host = c.robot_address;
+  {
+    Section r = top.sub("rws");
+    r.get("enabled", c.use_rws);
+    r.get("host", c.rws.host);
+    r.get("user", c.rws.user);
+    r.get("password", c.rws.password);
+    int timeout_ms = static_cast<int>(c.rws.timeout.count());
+    r.get("timeout_ms", timeout_ms);
+    c.rws.timeout = std::chrono::milliseconds(timeout_ms);
+    r.get("start_signal", c.rws.start_signal);
+    r.get("stop_signal", c.rws.stop_signal);
+    r.done();
+  }
+  {
+    Section s = top.sub("sensor");
+    std::string type = "none";
+    s.get("type", type);
+    if (type == "none")
+      c.sensor.kind = SensorKind::kNone;
+    else if (type == "rdt")
+      c.sensor.kind = SensorKind::kRdt;
+    else if (type == "can-udp")
+      c.sensor.kind = SensorKind::kCanUdp;
+    else
+      fail(origin, "sensor.type", "'" + type + "' is not one of rdt, can-udp, none");
+    s.get("host", c.sensor.host);
+    int port = c.sensor.port;
+    s.get("port", port);
+    if (port < 1 || port > 65535) fail(origin, "sensor.port", "must be in 1..65535");
+    c.sensor.port = static_cast<std::uint16_t>(port);
+    s.get("counts_per_force", c.sensor.counts_per_force);
+    s.get("counts_per_torque", c.sensor.counts_per_torque);
+    s.get("dead_stream_threshold", c.sensor.dead_stream_threshold);
+    s.get("dead_stream_count", c.sensor.dead_stream_count);
+    Section t = s.sub("tool");
+    read_pose(t.sub("sensor_T_tool"), c.sensor.tool.S_T_tool);
+    t.get_vec<6>("bias", c.sensor.tool.S_w_bias);
+    t.get_vec<6>("offset", c.sensor.tool.T_w_offset);
+    t.get_vec<3>("gravity", c.sensor.tool.W_f_gravity);
+    t.get_vec<3>("center_of_mass", c.sensor.tool.T_p_com);
+    t.done();
+    s.done();
+  }
+  c.executor.loop.use_wrench = c.sensor.kind != SensorKind::kNone;
+  {
+    Section a = top.sub("control");
+    AdmittanceSettings& s = c.executor.loop.admittance;
+    double rate_hz = 1.0 / s.dt;
+    a.get("rate_hz", rate_hz);
+    if (!(rate_hz > 0)) fail(origin, "control.rate_hz", "must be > 0");
+    s.dt = 1.0 / rate_hz;
+    c.executor.loop.limits.cycle_ms = 1000.0 / rate_hz;
+    a.get_vec<6>("stiffness", s.stiffness);
+    a.get_vec<6>("damping", s.damping);
+    a.get_vec<6>("inertia", s.inertia);
+    a.get("kp_trans", s.kp_trans);
+    a.get("ki_trans", s.ki_trans);
+    a.get("kd_trans", s.kd_trans);
+    a.get("kp_rot", s.kp_rot);
+    a.get("ki_rot", s.ki_rot);
+    a.get("kd_rot", s.kd_rot);
+    a.get_vec<6>("integral_limit", s.integral_limit);
+    a.get("error_feedthrough", s.error_feedthrough);
+    a.done();
+  }
+  {
+    Section l = top.sub("limits");
+    SafetyLimits& s = c.executor.loop.limits;
+    l.get("max_translation_step", s.max_translation_step);
+    l.get("max_rotation_step", s.max_rotation_step);
+    l.get("max_linear_velocity", s.max_linear_velocity);
+    l.get("max_angular_velocity", s.max_angular_velocity);
+    l.get("max_force_rate", s.max_force_rate);
+    l.get("max_torque_rate", s.max_torque_rate);
+    l.get_vec<6>("wrench_limit", s.wrench_limit);
+    l.get_vec<3>("workspace_min", s.workspace_min);
+    l.get_vec<3>("workspace_max", s.workspace_max);
+    l.get("max_feedback_gap", s.max_feedback_gap);
+    l.get("max_wrench_age", s.max_wrench_age);
+    l.done();
+  }
+  {
+    Section r = top.sub("realtime");
+    r.get("enabled", c.executor.realtime);
+    r.get("priority", c.executor.rt.priority);
+    r.get("cpu", c.executor.rt.cpu);
+    r.get("lock_memory", c.executor.rt.lock_memory);
+    r.get("late_budget_us", c.executor.late_budget_us);
+    int timeout_ms = static_cast<int>(c.executor.receive_timeout.count());
+    r.get("receive_timeout_ms", timeout_ms);
+    c.executor.receive_timeout = std::chrono::milliseconds(timeout_ms);
+    r.done();
+  }
+  {
+    Section r = top.sub("run");
+    r.get("task", c.task);
+    r.get("log", c.log_path);
+    r.get("max_cycles", c.executor.max_cycles);
+    r.get("max_duration_s", c.executor.max_duration_s);
+    r.done();
+  }
+  if (const YAML::Node t = root["task"]) {  // {name: ..., the task's own scalar parameters}
+    top.sub("task");                        // throws unless a map; the task itself checks its keys
+    for (const auto& kv : t) {
+      const std::string key = kv.first.as<std::string>();
+      if (!kv.second.IsScalar()) fail(origin, "task." + key, "expected a scalar");
+      if (key == "name")
+        c.task = kv.second.as<std::string>();
+      else
+        c.task_parameters[key] = kv.second.as<std::string>();
+    }
+  }
+  top.done();
+  try {
+    c.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(origin + ": " + e.what());
+  }
+  return c;
+}
+
+ControllerConfig load_controller_config(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read configuration file '" + path + "'");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_controller_config(text.str(), path);
+}
+
+}  // namespace hfvc::control

@@ -1,0 +1,260 @@
+#include "hfvc/control/executor.hpp"
+
+#include <limits>
+#include <memory>
+#include <stdexcept>
+
+#include "hfvc/solver.hpp"
+
+namespace hfvc::control {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+void copy_pose(const Eigen::Isometry3d& T, double* p, double* q) {
+  const Eigen::Quaterniond r(T.linear());
+  for (int i = 0; i < 3; ++i) p[i] = T.translation()(i);
+  q[0] = r.w(), q[1] = r.x(), q[2] = r.y(), q[3] = r.z();
+}
+
+RobotInput robot_input(const abb::EgmRobotMessage& m) noexcept {
+  RobotInput in;
+  in.tm_ms = m.tm_ms;
+  in.session_ok = abb::accepts_guidance(m);
+  if (m.wobj_T_tool) {
+    in.W_T_tool.translation() = m.wobj_T_tool->position_m;
+    in.W_T_tool.linear() = m.wobj_T_tool->orientation.normalized().toRotationMatrix();
+  } else {  // pose mode without Cartesian feedback: nothing to control on (a kNonFinite abort)
+    in.W_T_tool.translation().setConstant(std::numeric_limits<double>::quiet_NaN());
+  }
+  return in;
+}
+
+}  // namespace
+
+const char* to_string(StopCause c) noexcept {
+  switch (c) {
+    case StopCause::kNone:
+      return "none";
+    case StopCause::kUser:
+      return "stop requested";
+    case StopCause::kTrip:
+      return "safety trip";
+    case StopCause::kTaskFinished:
+      return "task finished";
+    case StopCause::kTaskError:
+      return "task error";
+    case StopCause::kLimit:
+      return "cycle or duration limit reached";
+    case StopCause::kSocketError:
+      return "EGM socket error";
+  }
+  return "unknown";
+}
+
+void ExecutorSettings::validate() const {
+  if (receive_timeout.count() <= 0)
+    throw std::invalid_argument("executor: receive_timeout must be > 0 ms");
+  if (late_budget_us <= 0) throw std::invalid_argument("executor: late_budget_us must be > 0");
+  if (max_duration_s < 0) throw std::invalid_argument("executor: max_duration_s must be >= 0");
+  if (finish_after_hold_cycles < 0)
+    throw std::invalid_argument("executor: finish_after_hold_cycles must be >= 0");
+}
+
+Executor::Executor(const ExecutorSettings& settings, abb::EgmServer& egm,
+                   SensorWrenchSource* wrench, Task& task)
+    : settings_(settings),
+      egm_(egm),
+      wrench_(wrench),
+      task_(task),
+      stats_(settings.late_budget_us),
+      log_(settings.log_capacity) {
+  settings_.validate();
+  if (settings_.loop.use_wrench && wrench_ == nullptr)
+    throw std::invalid_argument("executor: use_wrench is set but no force sensor was given");
+  if (task_.needs_sensor() && !settings_.loop.use_wrench)
+    throw std::invalid_argument(std::string("task '") + task_.name() +
+                                "' closes a force loop: it needs a force sensor (not --no-sensor)");
+  loop_.configure(settings_.loop);
+}
+
+Executor::~Executor() {
+  finish();
+  join();
+}
+
+void Executor::start() {
+  egm_thread_ = std::thread([this] { egm_loop(); });
+  solver_thread_ = std::thread([this] { solver_loop(); });
+}
+
+void Executor::join() {
+  if (egm_thread_.joinable()) egm_thread_.join();
+  if (solver_thread_.joinable()) solver_thread_.join();
+  joined_ = true;
+}
+
+void Executor::stop_with(StopCause c) noexcept {
+  int none = 0;
+  cause_.compare_exchange_strong(none, static_cast<int>(c), std::memory_order_acq_rel);
+}
+
+void Executor::publish(HybridSetpoint& sp) noexcept {
+  sp.id = ++next_setpoint_id_;
+  setpoints_.write(sp);
+  setpoints_published_.fetch_add(1, std::memory_order_relaxed);
+}
+
+void Executor::egm_loop() noexcept {
+  if (settings_.realtime) rt_message_ = configure_realtime(settings_.rt).message;
+  abb::EgmRobotMessage msg;
+  abb::EgmPoseCommand command;
+  HybridSetpoint hold = HybridSetpoint::hold();
+  bool hold_sent = false;
+  int hold_cycles = 0;
+  std::uint64_t cycle = 0;
+  std::uint32_t tm_start = 0;
+  Eigen::Isometry3d W_T_start = Eigen::Isometry3d::Identity();
+  LogRecord rec;
+  while (!finish_.load(std::memory_order_relaxed)) {
+    const abb::ReceiveStatus rs = egm_.receive(msg, settings_.receive_timeout);
+    if (rs == abb::ReceiveStatus::kSocketError) {
+      stop_with(StopCause::kSocketError);
+      break;
+    }
+    if (rs == abb::ReceiveStatus::kSilent && loop_.active()) {
+      loop_.trip(Trip::kRobotSilent, loop_.last().W_T_cmd);
+      trip_.store(static_cast<int>(loop_.latched_trip()), std::memory_order_release);
+      stop_with(StopCause::kTrip);
+    }
+    if (rs != abb::ReceiveStatus::kOk) {
+      if (stopping() && settings_.finish_after_hold_cycles > 0) break;  // robot gone: done
+      continue;
+    }
+    const Clock::time_point t0 = Clock::now();
+    const RobotInput in = robot_input(msg);
+    WrenchInput w;
+    if (wrench_ != nullptr) wrench_->read(in.W_T_tool.linear(), w);
+    if (!loop_.active()) {
+      if (loop_.activate(in, w) != ControlStatus::kOk) continue;  // not finite: wait
+      W_T_start = in.W_T_tool;
+      tm_start = in.tm_ms;
+      active_.store(true, std::memory_order_release);
+    }
+    if (stop_requested_.load(std::memory_order_relaxed)) stop_with(StopCause::kUser);
+    const HybridSetpoint* sp = nullptr;
+    if (stopping()) {
+      if (!hold_sent) sp = &hold, hold_sent = true;
+    } else if (setpoints_.fetch()) {
+      sp = &setpoints_.front();
+    }
+    const StepResult& r = loop_.step(in, w, sp);
+    if (r.setpoint_rejected) rejected_.fetch_add(1, std::memory_order_relaxed);
+    command.wobj_T_tool.position_m = r.W_T_cmd.translation();
+    command.wobj_T_tool.orientation = Eigen::Quaterniond(r.W_T_cmd.linear());
+    egm_.send(command);
+    const double exec_us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+    stats_.record(exec_us, loop_.missed_cycles());
+
+    if (loop_.stopped()) {
+      trip_.store(static_cast<int>(loop_.latched_trip()), std::memory_order_release);
+      stop_with(StopCause::kTrip);
+    }
+    rec.cycle = cycle;
+    rec.tm_ms = msg.tm_ms;
+    rec.seqno = msg.seqno;
+    copy_pose(in.W_T_tool, rec.p_measured, rec.q_measured);
+    copy_pose(r.W_T_cmd, rec.p_command, rec.q_command);
+    for (int i = 0; i < 6; ++i) {
+      rec.T_w_ext[i] = w.T_w_ext(i);
+      rec.a_f_set[i] = loop_.law().setpoint().a_f_set(i);
+    }
+    rec.n_af = loop_.law().setpoint().n_af;
+    rec.setpoint_id = loop_.law().setpoint().id;
+    rec.status = r.status;
+    rec.trip = r.trip;
+    rec.trip_mask = r.trip_mask;
+    rec.exec_us = exec_us;
+    log_.push(rec);
+
+    TaskInput& next = state_.back();
+    next.W_T_tool = in.W_T_tool;
+    next.T_w_ext = w.T_w_ext;
+    next.W_T_start = W_T_start;
+    next.cycle = cycle;
+    next.time_s = static_cast<std::uint32_t>(in.tm_ms - tm_start) * 1e-3;
+    state_.publish();
+    ++cycle;
+    if ((settings_.max_cycles > 0 && cycle >= settings_.max_cycles) ||
+        (settings_.max_duration_s > 0 && next.time_s >= settings_.max_duration_s))
+      stop_with(StopCause::kLimit);
+    if (stopping() && settings_.finish_after_hold_cycles > 0 &&
+        ++hold_cycles > settings_.finish_after_hold_cycles)
+      break;
+  }
+  finished_.store(true, std::memory_order_release);
+}
+
+void Executor::solver_loop() noexcept {
+  Problem problem;
+  ActuationMap map;
+  HybridSetpoint sp;
+  std::unique_ptr<Solver> solver;
+  Action action, previous;
+  bool have_previous = false;
+  while (!finish_.load(std::memory_order_relaxed) && !finished_.load(std::memory_order_acquire)) {
+    if (stopping() || !state_.fetch()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      continue;
+    }
+    try {
+      const TaskOutcome outcome = task_.plan(state_.front(), problem, map, sp);
+      if (outcome == TaskOutcome::kSetpoint) {
+        publish(sp);
+      } else if (outcome == TaskOutcome::kFinished) {
+        stop_with(StopCause::kTaskFinished);
+      } else if (outcome == TaskOutcome::kSolve) {
+        if (!solver || !solver->dimensions().matches(problem)) {  // set-up, off the EGM thread
+          solver = std::make_unique<Solver>(problem, settings_.solver);
+          action = solver->make_action();
+          have_previous = false;
+        }
+        solves_.fetch_add(1, std::memory_order_relaxed);
+        if (solver->solve(problem, action, have_previous ? &previous : nullptr) !=
+                Status::kSolved ||
+            setpoint_from_action(action, map, sp) != ControlStatus::kOk) {
+          solve_failures_.fetch_add(1, std::memory_order_relaxed);  // the last set-point goes on
+          continue;
+        }
+        previous = action;
+        have_previous = true;
+        publish(sp);
+      }
+    } catch (const std::exception& e) {
+      task_error_ = std::string("task '") + task_.name() + "': " + e.what();
+      stop_with(StopCause::kTaskError);
+    }
+  }
+}
+
+ExecutorReport Executor::report() const {
+  ExecutorReport r;
+  r.cause = cause();
+  r.trip = static_cast<Trip>(trip_.load(std::memory_order_acquire));
+  r.trip_reason = reason_of(r.trip);
+  r.cycles = stats_.snapshot();
+  r.solves = solves_.load();
+  r.solve_failures = solve_failures_.load();
+  r.setpoints = setpoints_published_.load();
+  r.rejected_setpoints = rejected_.load();
+  r.log_dropped = log_.dropped();
+  r.egm = egm_.statistics();
+  if (joined_) {  // owned by the threads until then
+    for (int i = 0; i < kTripCount; ++i) r.trip_counts[i] = loop_.trip_count(static_cast<Trip>(i));
+    r.task_error = task_error_;
+    r.rt_message = rt_message_;
+  }
+  return r;
+}
+
+}  // namespace hfvc::control

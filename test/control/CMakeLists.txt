@@ -1,0 +1,21 @@
+# Tests of hfvc::control: the law (golden + hand-derived), set-point conversion, safety stages,
+# the control step, hand-offs (also under ThreadSanitizer), no allocation.
+find_package(nlohmann_json 3 REQUIRED)
+hfvc_add_gtest(test_control
+  SOURCES test_admittance_golden.cpp test_admittance.cpp test_actuation_map.cpp test_safety.cpp
+    test_control_loop.cpp test_buffers.cpp test_controller_config.cpp
+  LIBS hfvc::control nlohmann_json::nlohmann_json)
+
+# Replaces the global operator new: its own binary.
+hfvc_add_gtest(test_control_no_alloc SOURCES test_no_alloc.cpp LIBS hfvc::control)
+
+# The lock-free hand-offs again, compiled with ThreadSanitizer (header-only: no library to rebuild).
+hfvc_add_gtest(test_control_tsan SOURCES test_buffers.cpp)
+target_include_directories(test_control_tsan PRIVATE ${PROJECT_SOURCE_DIR}/controller/control/include)
+target_compile_options(test_control_tsan PRIVATE -fsanitize=thread -O1 -g)
+target_link_options(test_control_tsan PRIVATE -fsanitize=thread)
+
+# The executor and supervisor against engineer abb's robot emulator (loopback, lock step).
+if(TARGET hfvc::sim_abb)
+  hfvc_add_gtest(test_control_executor SOURCES test_executor.cpp LIBS hfvc::control hfvc::sim_abb)
+endif()

@@ -1,0 +1,328 @@
+// The executor and supervisor against engineer abb's robot emulator on loopback (lock step):
+// holding a pose, pushing against a spring wall through the real ForceSensor interface, each
+// injected fault leading to its documented reaction, and an RWS session start and stop.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <memory>
+#include <thread>
+
+#include "hfvc/control/session.hpp"
+#include "hfvc/sim/abb/robot_emulator.hpp"
+
+namespace hc = hfvc::control;
+namespace sim = hfvc::sim::abb;
+
+namespace {
+
+/// A ForceSensor whose samples are pushed by the simulated robot (lock step: the samples of a
+/// cycle exist before that cycle's EgmRobot goes out).
+class FakeSensor final : public hfvc::ati::ForceSensor {
+ public:
+  FakeSensor() : ForceSensor(checks()) {}
+  void start() override {}
+  void stop() noexcept override {}
+  void push(const hc::Vector6d& S_w, std::uint32_t flags) {
+    hfvc::ati::WrenchSample s;
+    s.S_w = S_w;
+    s.sequence = ++sequence_;
+    s.flags = flags;
+    s.stamp_ns = hfvc::ati::monotonic_now_ns();
+    publish(s);
+  }
+
+ private:
+  static hfvc::ati::SampleCheckSettings checks() {
+    hfvc::ati::SampleCheckSettings c;
+    c.dead_stream_count = 0;  // off: the wall is noise-free
+    return c;
+  }
+  std::uint32_t sequence_ = 0;
+};
+
+enum class SensorMode { kNormal, kFreeze, kError, kSpike };
+
+/// The emulator's first-order robot, plus a spring wall below z_wall (world frame) whose push
+/// the fake sensor reports in the tool frame (sensor frame = tool frame).
+class WallPlant final : public sim::Plant {
+ public:
+  WallPlant(FakeSensor& sensor, double z_wall, double stiffness)
+      : sensor_(sensor), z_wall_(z_wall), k_(stiffness) {}
+  void step(double dt_s, const sim::Reference& reference) override {
+    inner_.step(dt_s, reference);
+    const sim::PlantFeedback fb = inner_.feedback();
+    const double pen = z_wall_ - fb.wobj_T_tool.position_m.z();
+    const Eigen::Vector3d W_f(0, 0, pen > 0 ? k_ * pen : 0.0);  // the wall pushes up
+    hc::Vector6d T_w = hc::Vector6d::Zero();
+    T_w.head<3>() = fb.wobj_T_tool.orientation.toRotationMatrix().transpose() * W_f;
+    switch (mode.load()) {
+      case SensorMode::kNormal:
+        sensor_.push(T_w, 0);
+        break;
+      case SensorMode::kFreeze:
+        break;
+      case SensorMode::kError:
+        sensor_.push(T_w, hfvc::ati::kFlagStatusError);
+        break;
+      case SensorMode::kSpike:
+        sensor_.push(hc::Vector6d::Constant(100.0), 0);
+        break;
+    }
+  }
+  sim::PlantFeedback feedback() const override { return inner_.feedback(); }
+  std::atomic<SensorMode> mode{SensorMode::kNormal};
+
+ private:
+  sim::FirstOrderPlant inner_;
+  FakeSensor& sensor_;
+  double z_wall_, k_;
+};
+
+/// Pushes along the tool z axis (world down for the emulator's start pose) with `force` N.
+class PushTask final : public hc::Task {
+ public:
+  explicit PushTask(double force) : force_(force) {}
+  const char* name() const noexcept override { return "push"; }
+  bool needs_sensor() const noexcept override { return true; }
+  hc::TaskOutcome plan(const hc::TaskInput&, hfvc::Problem&, hc::ActuationMap&,
+                       hc::HybridSetpoint& sp) override {
+    if (done_) return hc::TaskOutcome::kUnchanged;
+    done_ = true;
+    sp = hc::HybridSetpoint{};
+    sp.T_R_a.row(0) << 0, 0, 1, 0, 0, 0;
+    sp.T_R_a.row(2) << 1, 0, 0, 0, 0, 0;
+    sp.n_af = 1;
+    sp.a_f_set(0) = force_;
+    return hc::TaskOutcome::kSetpoint;
+  }
+
+ private:
+  double force_;
+  bool done_ = false;
+};
+
+constexpr double kStartZ = 0.45;  // FirstOrderPlantSettings' initial pose
+
+struct Rig {
+  explicit Rig(bool with_sensor, double z_wall = kStartZ - 0.001, double k_wall = 1000.0) {
+    hfvc::abb::EgmServerSettings s;
+    s.bind_address = "127.0.0.1";
+    s.port = 0;
+    s.robot_address = "127.0.0.1";
+    server = std::make_unique<hfvc::abb::EgmServer>(s);
+    plant = std::make_shared<WallPlant>(sensor, z_wall, k_wall);
+    egm.sensor_port = server->port();
+    egm.clock = sim::ClockMode::kLockStep;
+    settings.realtime = false;
+    // Lock step: each unanswered cycle costs the emulator's 20 ms reply timeout of wall time.
+    settings.receive_timeout = std::chrono::milliseconds(1000);
+    settings.finish_after_hold_cycles = 5;
+    settings.log_capacity = 1 << 14;
+    settings.loop.use_wrench = with_sensor;
+    settings.loop.admittance.damping << 200, 200, 200, 2, 2, 2;
+    settings.loop.limits.workspace_min << -1, -1, 0;
+    settings.loop.limits.workspace_max << 1, 1, 1;
+    if (with_sensor) wrench = std::make_unique<hc::SensorWrenchSource>(sensor, compensation);
+  }
+
+  /// Runs `task` on a lock-step emulator; `during` runs on its own thread meanwhile.
+  hc::SessionResult run(hc::Task& task,
+                        const std::function<void(hc::Executor&, sim::EgmEmulator&)>& during = {}) {
+    sim::EgmEmulator emulator(egm, plant);
+    hc::Executor executor(settings, *server, wrench.get(), task);
+    emulator.start_session();
+    emulator.start();
+    std::thread helper([&] {
+      if (during) during(executor, emulator);
+    });
+    hc::SessionSettings session;
+    session.first_datagram_timeout = std::chrono::milliseconds(3000);
+    session.poll_period = std::chrono::milliseconds(2);
+    hc::SessionResult r = hc::run_session(
+        executor, nullptr, interrupted, nullptr, [](const std::string&) {}, session);
+    helper.join();
+    final_feedback = emulator.status().feedback;
+    emulator.stop();
+    return r;
+  }
+
+  static void wait_cycles(hc::Executor& e, std::uint64_t n) {
+    while (!e.finished() && e.stats().snapshot().cycles < n)
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+
+  FakeSensor sensor;
+  hfvc::ati::ToolCompensation compensation;
+  std::unique_ptr<hfvc::abb::EgmServer> server;
+  std::shared_ptr<WallPlant> plant;
+  std::unique_ptr<hc::SensorWrenchSource> wrench;
+  sim::EgmEmulatorSettings egm;
+  hc::ExecutorSettings settings;
+  std::atomic<bool> interrupted{false};
+  sim::PlantFeedback final_feedback;
+};
+
+}  // namespace
+
+TEST(Executor, HoldsThePoseFoundAtActivation) {
+  Rig rig(false);
+  rig.settings.max_cycles = 500;
+  hc::HoldTask hold;
+  const hc::SessionResult r = rig.run(hold);
+  EXPECT_EQ(r.exit_code, 0) << r.message;
+  EXPECT_EQ(r.report.cause, hc::StopCause::kLimit);
+  EXPECT_EQ(r.report.trip, hc::Trip::kNone);
+  EXPECT_GE(r.report.cycles.cycles, 500u);
+  EXPECT_EQ(r.report.setpoints, 1u);
+  EXPECT_LT((rig.final_feedback.wobj_T_tool.position_m - Eigen::Vector3d(0.374, 0, kStartZ)).norm(),
+            1e-6);
+}
+
+TEST(Executor, PushesAgainstASpringWall) {
+  Rig rig(true);  // wall 1 mm below the start, 1000 N/m: 5 N at 5 mm below the wall
+  rig.settings.max_cycles = 2000;
+  PushTask push(5.0);
+  const hc::SessionResult r = rig.run(push);
+  EXPECT_EQ(r.exit_code, 0) << r.message;
+  EXPECT_EQ(r.report.trip, hc::Trip::kNone) << r.report.trip_reason;
+  const double z = rig.final_feedback.wobj_T_tool.position_m.z();
+  EXPECT_NEAR((kStartZ - 0.001 - z) * 1000.0, 5.0, 0.5) << "wall force [N] off";
+}
+
+TEST(Executor, MalformedForeignDuplicateAndReorderedDatagramsAreDroppedAndCounted) {
+  Rig rig(false);
+  hc::HoldTask hold;
+  // One fault per cycle, cycles apart: a lost cycle is within max_feedback_gap.
+  const hc::SessionResult r = rig.run(hold, [&rig](hc::Executor& e, sim::EgmEmulator& emu) {
+    const sim::EgmFault faults[] = {sim::EgmFault::kCorrupt, sim::EgmFault::kForeignSource,
+                                    sim::EgmFault::kDuplicate, sim::EgmFault::kReorder};
+    Rig::wait_cycles(e, 50);
+    for (const sim::EgmFault f : faults)
+      for (int k = 0; k < 5; ++k) {
+        emu.inject(f, 1);
+        Rig::wait_cycles(e, e.stats().snapshot().cycles + 10);  // taken, and 10 good cycles
+      }
+    rig.interrupted = true;
+  });
+  const auto& g = r.report.egm;
+  EXPECT_EQ(r.exit_code, 0) << r.message << "; malformed " << g.malformed << ", foreign "
+                            << g.foreign << ", duplicates " << g.duplicates << ", out of order "
+                            << g.out_of_order << ", stale " << g.stale << ", lost " << g.lost;
+  EXPECT_EQ(r.report.trip, hc::Trip::kNone) << r.report.trip_reason;
+  EXPECT_GE(r.report.egm.malformed, 5u);
+  EXPECT_GE(r.report.egm.foreign, 5u);
+  EXPECT_GE(r.report.egm.duplicates + r.report.egm.stale, 5u);
+  EXPECT_GE(r.report.egm.out_of_order + r.report.egm.stale, 5u);
+}
+
+/// Runs a hold or push session with one fault injected after 100 cycles.
+hc::SessionResult with_fault(Rig& rig, hc::Task& task,
+                             const std::function<void(sim::EgmEmulator&)>& fault) {
+  rig.settings.max_cycles = 200000;  // a bound if the fault had no effect (~4 s of lock step)
+  return rig.run(task, [&](hc::Executor& e, sim::EgmEmulator& emu) {
+    Rig::wait_cycles(e, 100);
+    fault(emu);
+  });
+}
+
+TEST(Executor, EachFaultLeadsToItsReaction) {
+  struct Case {
+    const char* name;
+    bool sensor;
+    std::function<void(Rig&, sim::EgmEmulator&)> fault;
+    hc::Trip trip;
+  };
+  const Case cases[] = {
+      {"silence 10 cycles", false,
+       [](Rig&, sim::EgmEmulator& emu) { emu.inject(sim::EgmFault::kSilence, 10); },
+       hc::Trip::kFeedbackStale},
+      {"motors off", false,
+       [](Rig&, sim::EgmEmulator& emu) { emu.inject(sim::EgmFault::kMotorsOff); },
+       hc::Trip::kSessionEnded},
+      {"supervision error", false,
+       [](Rig&, sim::EgmEmulator& emu) { emu.inject(sim::EgmFault::kSupervisionError); },
+       hc::Trip::kSessionEnded},
+      {"sensor frozen", true,
+       [](Rig& rig, sim::EgmEmulator&) { rig.plant->mode = SensorMode::kFreeze; },
+       hc::Trip::kWrenchStale},
+      {"sensor error", true,
+       [](Rig& rig, sim::EgmEmulator&) { rig.plant->mode = SensorMode::kError; },
+       hc::Trip::kSensorFault},
+      {"wrench spike", true,
+       [](Rig& rig, sim::EgmEmulator&) { rig.plant->mode = SensorMode::kSpike; },
+       hc::Trip::kWrenchLimit},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    Rig rig(c.sensor, kStartZ - 0.05);                              // wall far below: free space
+    rig.settings.receive_timeout = std::chrono::milliseconds(300);  // > 10 stalled cycles
+    hc::HoldTask hold;
+    PushTask push(1.0);
+    hc::Task& task = c.sensor ? static_cast<hc::Task&>(push) : hold;
+    const hc::SessionResult r =
+        with_fault(rig, task, [&](sim::EgmEmulator& emu) { c.fault(rig, emu); });
+    EXPECT_EQ(r.exit_code, 1) << r.message;
+    EXPECT_EQ(r.report.cause, hc::StopCause::kTrip) << r.message;
+    EXPECT_EQ(r.report.trip, c.trip) << r.message;
+    EXPECT_EQ(hc::reaction_of(r.report.trip), hc::Reaction::kControlledStop);
+    EXPECT_NE(r.message.find(hc::reason_of(c.trip)), std::string::npos) << r.message;
+  }
+}
+
+TEST(Executor, SilentRobotIsAControlledStop) {
+  Rig rig(false);
+  rig.settings.receive_timeout = std::chrono::milliseconds(100);
+  hc::HoldTask hold;
+  const hc::SessionResult r = with_fault(rig, hold, [](sim::EgmEmulator& emu) {
+    emu.inject(sim::EgmFault::kSilence, 1000000);  // never again
+  });
+  EXPECT_EQ(r.report.trip, hc::Trip::kRobotSilent) << r.message;
+  EXPECT_EQ(r.exit_code, 1);
+}
+
+TEST(Executor, RwsSessionStartsAndStopsCleanly) {
+  Rig rig(false);
+  sim::RwsServerSettings rws_settings;
+  sim::RobotEmulator robot(rig.egm, rws_settings, rig.plant);
+  hfvc::abb::RwsSettings client;
+  client.host = "127.0.0.1";
+  client.port = robot.rws().port();
+  hfvc::abb::RwsClient rws(client);
+  rig.settings.finish_after_hold_cycles = 0;
+  rig.settings.receive_timeout = std::chrono::milliseconds(100);
+  hc::HoldTask hold;
+  hc::Executor executor(rig.settings, *rig.server, nullptr, hold);
+  std::thread stopper([&] {
+    Rig::wait_cycles(executor, 200);
+    rig.interrupted = true;  // what SIGINT does
+  });
+  const hc::SessionResult r =
+      hc::run_session(executor, &rws, rig.interrupted, nullptr, [](const std::string&) {});
+  stopper.join();
+  EXPECT_EQ(r.exit_code, 0) << r.message;
+  EXPECT_EQ(r.report.cause, hc::StopCause::kUser);
+  EXPECT_GE(r.report.cycles.cycles, 200u);
+  EXPECT_FALSE(robot.rws().rapid_running());
+  EXPECT_EQ(robot.rws().signal("EGM_STOP"), "1");
+}
+
+TEST(Executor, RobotNotInAutoOrRefusedCredentialsCannotStart) {
+  for (int refuse = 0; refuse < 2; ++refuse) {
+    Rig rig(false);
+    sim::RwsServerSettings rws_settings;
+    if (!refuse) rws_settings.operation_mode = "MANR";
+    sim::RobotEmulator robot(rig.egm, rws_settings, rig.plant);
+    if (refuse) robot.rws().set_refuse_credentials(true);
+    hfvc::abb::RwsSettings client;
+    client.host = "127.0.0.1";
+    client.port = robot.rws().port();
+    hfvc::abb::RwsClient rws(client);
+    rig.settings.receive_timeout = std::chrono::milliseconds(100);
+    hc::HoldTask hold;
+    hc::Executor executor(rig.settings, *rig.server, nullptr, hold);
+    const hc::SessionResult r =
+        hc::run_session(executor, &rws, rig.interrupted, nullptr, [](const std::string&) {});
+    EXPECT_EQ(r.exit_code, 2) << r.message;
+    EXPECT_NE(r.message.find(refuse ? "credential" : "AUTO"), std::string::npos) << r.message;
+  }
+}

@@ -1,0 +1,86 @@
+// No allocation in update() nor in one full control step (global operator new counted).
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "hfvc/control/actuation_map.hpp"
+#include "hfvc/control/control_loop.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}
+
+void* operator new(std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
+
+namespace hc = hfvc::control;
+
+TEST(NoAlloc, CounterWorks) {
+  const long before = g_allocations.load();
+  void* p = ::operator new(16);  // a direct call: not elidable like a new-expression
+  ::operator delete(p);
+  EXPECT_EQ(g_allocations.load() - before, 1);
+}
+
+TEST(NoAlloc, UpdateAndSetpointChanges) {
+  hc::AdmittanceController law;
+  law.configure({});
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  law.activate(pose);
+  hc::HybridSetpoint a, b;
+  a.n_af = 2;
+  a.a_f_set << 1, 2, 0, 0, 0, 0;
+  b.T_R_a.row(3) << 0, 0.6, 0, 0.8, 0, 0;
+  b.n_af = 1;
+  b.T_v_set << 0.01, 0, 0, 0, 0, 0.02;
+  const hc::Vector6d w = hc::Vector6d::Constant(0.1);
+  const long before = g_allocations.load();
+  for (int k = 0; k < 200; ++k) {
+    if (k % 50 == 0) law.set_setpoint(k % 100 ? b : a);
+    law.update(pose, w, pose);
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
+}
+
+TEST(NoAlloc, FullControlStepAndConversion) {
+  hc::ControlLoop loop;
+  loop.configure({});
+  hc::RobotInput robot;
+  robot.W_T_tool.translation() << 0.1, 0.3, 0.2;
+  hc::WrenchInput wrench;
+  loop.activate(robot, wrench);
+  hfvc::Action action;
+  action.n_af = 1;
+  action.n_av = 2;
+  action.R_a = hfvc::ActuatedMatrix::Identity(3, 3);
+  action.eta_af = hfvc::ActuatedVector::Constant(1, 1.5);
+  action.w_av = hfvc::ActuatedVector::Constant(2, 0.001);
+  action.info.status = hfvc::Status::kSolved;
+  hc::ActuationMap map = hc::ActuationMap::world_linear(Eigen::Matrix3d::Identity());
+  hc::HybridSetpoint sp;
+  const long before = g_allocations.load();
+  for (int k = 0; k < 500; ++k) {
+    robot.tm_ms += 4;
+    ++wrench.sequence;
+    const hc::HybridSetpoint* next = nullptr;
+    if (k % 100 == 0) {
+      map = hc::ActuationMap::world_linear(robot.W_T_tool.linear());
+      hc::setpoint_from_action(action, map, sp);
+      next = &sp;
+    }
+    robot.W_T_tool = loop.step(robot, wrench, next).W_T_cmd;
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_FALSE(loop.stopped());
+}
