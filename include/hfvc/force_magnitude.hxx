@@ -80,10 +80,13 @@ inline Status ForceMagnitude::solve(const Problem& p, const Settings& settings,
     Et.col(e).head(nl).noalias() -= N_a * p.Aeq.row(k).tail(na).transpose();
     rhs(e, 0) = p.beq(k) + p.Aeq.row(k).tail(na).dot(F_a);
   }
-  double h_max = 0;
+  double h_max = 0, e_max = 0;
+  for (Index e = 0; e < m_E; ++e) e_max = std::max(e_max, Et.col(e).norm());
   for (Index e = 0; e < m_E; ++e) {
     const double norm = Et.col(e).norm();
-    if (norm > 0) {
+    if (norm <= tol * e_max) {
+      Et.col(e).setZero();  // zero up to rounding: its right-hand side must vanish
+    } else {
       Et.col(e) /= norm;
       rhs.row(e) /= norm;
     }
@@ -196,6 +199,9 @@ inline Status ForceMagnitude::solve(const Problem& p, const Settings& settings,
   action.info.qp_iterations = qp_.iterations();
   if (qs == QpStatus::kInfeasible) return Status::kInfeasibleForce;
   if (qs != QpStatus::kSolved) return Status::kNumericalFailure;
+  // The largest margin is negative: no force command keeps every guard.
+  if (margin && zq(n_z) < -settings.feasibility_tolerance * std::max(1.0, settings.max_force))
+    return Status::kInfeasibleForce;
 
   // Recover eta_af, lambda, f.
   action.eta_af.resize(n_af);

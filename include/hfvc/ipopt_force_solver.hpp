@@ -57,7 +57,8 @@ struct IpoptOptions {
 /// the first stage (largest t, which may be negative) plays that role.
 ///
 /// Not for the real-time path: every solve allocates and runs Ipopt (one application per object,
-/// silent: `sb yes`, `print_level 0`, no options file read). Not thread-safe; one object per thread.
+/// silent: `sb yes`, `print_level 0`, no options file read). Not thread-safe; one object per
+/// thread.
 class IpoptForceSolver {
  public:
   /// Uses force_objective, max_force and rank_tolerance of @p settings.

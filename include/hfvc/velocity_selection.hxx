@@ -256,23 +256,28 @@ inline Status VelocitySelection::solve(const Problem& p, const Settings& setting
   // 1. rank(N) and U = null(N) from N^T with unit columns. Every v with N v = 0 is v = U y, so
   //    rank([N; G]) - rank(N) = rank(G U) (eq. 10), v* = U y* with y* the minimum-norm solution
   //    of (G U) y = b_G, and null([N; G]) = U null(G U). G's rows are scaled to unit length.
+  // Rows below rank_tolerance of the largest row are zero up to rounding: they stay zero.
+  double n_max = 0;
+  for (Index i = 0; i < nl; ++i) n_max = std::max(n_max, p.N_all.row(i).norm());
   for (Index i = 0; i < nl; ++i) {
     const double norm = p.N_all.row(i).norm();
-    NGt_.col(i) = p.N_all.row(i).transpose() * (norm > 0 ? 1.0 / norm : 0.0);
+    NGt_.col(i) = p.N_all.row(i).transpose() * (norm > rank_tol_ * n_max ? 1.0 / norm : 0.0);
   }
   qr_N_.compute(NGt_.leftCols(nl), rank_tol_);
   const Index r_N = nl > 0 ? qr_N_.rank() : 0;
   n_null_ = n - r_N;
   qr_N_.q_columns(r_N, U_.topLeftCorner(n, n_null_));
-  double rhs_max = 0;
+  double rhs_max = 0, g_max = 0;
   auto GUt = GUt_.topLeftCorner(n_null_, ng);
+  for (Index i = 0; i < ng; ++i) g_max = std::max(g_max, p.G.row(i).norm());
   for (Index i = 0; i < ng; ++i) {
     const double norm = p.G.row(i).norm();
-    const double s = norm > 0 ? 1.0 / norm : 1.0;  // a zero row keeps its goal value
+    // A zero row keeps its goal value, so that 0 = b_G(i) != 0 shows as inconsistent.
+    const double s = norm > rank_tol_ * g_max ? 1.0 / norm : 0.0;
     GUt.col(i).noalias() = U_.topLeftCorner(n, n_null_).transpose().lazyProduct(
         p.G.row(i).transpose());
     GUt.col(i) *= s;
-    rhs_(i) = p.b_G(i) * s;
+    rhs_(i) = s > 0 ? p.b_G(i) * s : p.b_G(i);
     rhs_max = std::max(rhs_max, std::abs(rhs_(i)));
   }
   qr_GU_.compute(GUt, rank_tol_);
