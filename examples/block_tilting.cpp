@@ -1,0 +1,67 @@
+// Block tilting (Hou & Mason, ICRA 2019, section V) over the whole tilt, 0 to 90 degrees in
+// 1-degree steps: one table row per step, then the largest change of the velocity direction
+// between consecutive steps with and without passing the previous action to Solver::solve.
+//
+// Usage: example_block_tilting [--gravity-at-com]
+#include "hfvc/model/block_tilting.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+#include "hfvc/model/scene_model.hpp"
+#include "hfvc/solver.hpp"
+#include "step_table.hpp"
+
+int main(int argc, char** argv) {
+  hfvc::model::BlockTiltingSetup setup;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--gravity-at-com") == 0) {
+      setup.gravity_at_com = true;
+    } else {
+      std::fprintf(stderr, "example_block_tilting: unknown argument %s\n", argv[i]);
+      return 2;
+    }
+  }
+  const double kDeg = std::acos(-1.0) / 180.0;
+  const hfvc::model::Sweep& sweep = hfvc::model::kBlockTiltingSweep;
+  std::printf("block tilting, gravity at the %s\n",
+              setup.gravity_at_com ? "centre of mass" : "object frame origin (the authors')");
+  hfvc::examples::print_header("tilt[deg]");
+
+  const hfvc::model::SceneModel first(hfvc::model::block_tilting_scene(setup, 0.0));
+  hfvc::Solver solver(first.problem());
+  hfvc::Action with = solver.make_action(), without = solver.make_action();
+  hfvc::Action previous_with = with, previous_without = without;
+  double worst_with = 0, worst_without = 0, worst_without_up_to_sign = 0;
+  int solved = 0, failed = 0;
+  for (int k = 0; k < sweep.steps(); ++k) {
+    const double tilt_deg = sweep.at(k);
+    const hfvc::model::SceneModel model(hfvc::model::block_tilting_scene(setup, tilt_deg * kDeg));
+    const hfvc::Problem problem = model.problem();
+    solver.solve(problem, with, k > 0 ? &previous_with : nullptr);
+    solver.solve(problem, without);
+    hfvc::examples::print_row(tilt_deg, model, with);
+    solved += with.solved();
+    failed += hfvc::examples::failed(with) + hfvc::examples::failed(without);
+    if (k > 0 && with.solved() && previous_with.solved())
+      worst_with = std::max(worst_with, hfvc::examples::direction_change_deg(with, previous_with));
+    if (k > 0 && without.solved() && previous_without.solved()) {
+      worst_without =
+          std::max(worst_without, hfvc::examples::direction_change_deg(without, previous_without));
+      worst_without_up_to_sign =
+          std::max(worst_without_up_to_sign,
+                   hfvc::examples::direction_change_deg(without, previous_without, true));
+    }
+    previous_with = with;
+    previous_without = without;
+  }
+  std::printf(
+      "largest change of the velocity direction between consecutive solved steps: %.3f deg with "
+      "the previous action, %.3f deg without (%.3f deg without, up to sign)\n",
+      worst_with, worst_without, worst_without_up_to_sign);
+  std::printf("%d of %d steps solved; %d solves failed other than as infeasible\n", solved,
+              sweep.steps(), failed);
+  return failed > 0 ? 1 : 0;
+}

@@ -1,0 +1,121 @@
+// The examples' steps through the Solver: every step whose physics allows it solves (checked
+// against an independent feasibility test), with the velocity-controlled directions the paper
+// describes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "force_set.hpp"
+#include "hfvc/model/block_tilting.hpp"
+#include "hfvc/model/bottle_rotation.hpp"
+#include "hfvc/model/flip_against_corner.hpp"
+#include "hfvc/model/scene_model.hpp"
+#include "hfvc/solver.hpp"
+
+namespace hfvc::model {
+namespace {
+
+const double kDeg = std::acos(-1.0) / 180.0;
+
+/// Some force command keeps Newton's law and every guard (within 1000 N per robot force entry).
+bool feasible(const Problem& p) {
+  return !test::robot_force_vertices(p, 1000, 1e6).empty();
+}
+
+TEST(BlockTiltingExample, SolvesEveryFeasibleStepWithOneVelocityDirection) {
+  const BlockTiltingSetup setup;
+  Solver solver(build_problem(block_tilting_scene(setup, 0.0)));
+  Action action = solver.make_action();
+  int solved = 0;
+  for (int k = 0; k < kBlockTiltingSweep.steps(); ++k) {
+    const double tilt = kBlockTiltingSweep.at(k) * kDeg;
+    const Scene scene = block_tilting_scene(setup, tilt);
+    const Problem problem = build_problem(scene);
+    const Status status = solver.solve(problem, action);
+    ASSERT_EQ(status == Status::kSolved, feasible(problem)) << "tilt " << kBlockTiltingSweep.at(k);
+    if (status != Status::kSolved) {
+      EXPECT_EQ(status, Status::kInfeasibleForce);
+      continue;
+    }
+    ++solved;
+    ASSERT_EQ(action.n_av, 1);
+    // Roughly perpendicular to the line from the hand to the rotation axis, in the x-z plane.
+    const Eigen::Vector3d c = action.R_a.row(action.n_af).transpose();
+    Eigen::Vector3d lever = scene.robot.W_T_B.p - scene.goal[0].W_p_axis;
+    lever.y() = 0;
+    EXPECT_LT(std::abs(c.dot(lever.normalized())), 0.1) << "tilt " << kBlockTiltingSweep.at(k);
+    EXPECT_LT(std::abs(c.y()), 1e-6);
+    // The hand's force along world y (f = [f_u; f_a], f_a the hand's world force) is about zero.
+    EXPECT_LT(std::abs(action.f(problem.n_u + 1)), 1e-6);
+    EXPECT_GT(action.f.tail<3>().norm(), 5.0);
+  }
+  EXPECT_EQ(solved, 68);  // 0 to 67 degrees
+}
+
+TEST(BlockTiltingExample, PreviousActionKeepsTheDirectionContinuous) {
+  const BlockTiltingSetup setup;
+  Solver solver(build_problem(block_tilting_scene(setup, 0.0)));
+  Action action = solver.make_action(), previous = action;
+  for (int k = 0; k <= 67; ++k) {
+    ASSERT_EQ(
+        solver.solve(build_problem(block_tilting_scene(setup, kBlockTiltingSweep.at(k) * kDeg)),
+                     action, k > 0 ? &previous : nullptr),
+        Status::kSolved);
+    if (k > 0) {
+      const double cosine = action.R_a.row(action.n_af).dot(previous.R_a.row(previous.n_af));
+      EXPECT_GT(cosine, std::cos(2 * kDeg)) << "tilt " << k;  // the true direction turns 1 degree
+    }
+    previous = action;
+  }
+}
+
+TEST(BottleRotationExample, EveryStepSolvesWithThreeVelocityDirections) {
+  for (const bool pressing : {true, false}) {
+    BottleRotationSetup setup;
+    setup.pressing = pressing;
+    Solver solver(build_problem(bottle_rotation_scene(setup, 0.0)));
+    Action action = solver.make_action();
+    for (int k = 0; k < kBottleRotationSweep.steps(); ++k) {
+      const Problem problem =
+          build_problem(bottle_rotation_scene(setup, kBottleRotationSweep.at(k) * kDeg));
+      ASSERT_EQ(solver.solve(problem, action), Status::kSolved)
+          << "tilt " << kBottleRotationSweep.at(k) << (pressing ? " pressing" : " pulling");
+      EXPECT_EQ(action.n_av, 3);
+      EXPECT_EQ(action.n_af, 3);
+      // The hand's normal forces push (or pull) with at least 0.5 N at every rim point.
+      const SceneModel model(bottle_rotation_scene(setup, kBottleRotationSweep.at(k) * kDeg));
+      for (const ContactPointRows& r : model.contact_rows()) {
+        if (r.contact == 1) {
+          EXPECT_GE(action.lambda(r.normal_row), 0.5 - 1e-6);
+        }
+      }
+    }
+  }
+}
+
+TEST(FlipAgainstCornerExample, EveryStepSolvesAndOutsideIsInfeasible) {
+  const FlipAgainstCornerSetup setup;
+  Solver solver(build_problem(flip_against_corner_scene(setup, 0.5)));
+  Action action = solver.make_action();
+  for (int k = 0; k < kFlipAgainstCornerSweep.steps(); ++k) {
+    const Problem problem =
+        build_problem(flip_against_corner_scene(setup, kFlipAgainstCornerSweep.at(k) * kDeg));
+    ASSERT_EQ(solver.solve(problem, action), Status::kSolved)
+        << "angle " << kFlipAgainstCornerSweep.at(k);
+    EXPECT_EQ(action.n_av, 1);
+    // Sliding friction at its limit, opposing the motion: lambda_s = -mu lambda_n, lambda_n >= 0.
+    EXPECT_LT(
+        (problem.Aeq * (Eigen::VectorXd(problem.n_force()) << action.lambda, action.f).finished())
+            .cwiseAbs()
+            .maxCoeff(),
+        1e-6);
+  }
+  for (const double angle_deg : {20.0, 75.0}) {
+    const Problem problem = build_problem(flip_against_corner_scene(setup, angle_deg * kDeg));
+    EXPECT_EQ(solver.solve(problem, action), Status::kInfeasibleForce) << angle_deg;
+    EXPECT_FALSE(feasible(problem)) << angle_deg;
+  }
+}
+
+}  // namespace
+}  // namespace hfvc::model
