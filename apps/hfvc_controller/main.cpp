@@ -73,6 +73,7 @@ std::unique_ptr<hc::Task> make_task(const hc::ControllerConfig& config) {
 }
 
 int run(const hc::ControllerConfig& config) {
+  std::unique_ptr<hc::Task> task = make_task(config);  // first: its parameters may be wrong
   hfvc::abb::EgmServerSettings egm_settings;
   egm_settings.bind_address = config.bind_address;
   egm_settings.port = config.egm_port;
@@ -90,7 +91,6 @@ int run(const hc::ControllerConfig& config) {
     sensor->start();
     wrench.emplace(*sensor, hfvc::ati::ToolCompensation(config.sensor.tool));
   }
-  std::unique_ptr<hc::Task> task = make_task(config);
   hc::ExecutorSettings exec = config.executor;
   if (config.use_rws) exec.finish_after_hold_cycles = 0;  // RWS ends the session, then finish()
   hc::Executor executor(exec, egm, wrench ? &*wrench : nullptr, *task);

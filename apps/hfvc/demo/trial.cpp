@@ -1,0 +1,352 @@
+#include "trial.hpp"
+
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <netinet/in.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+#include "hfvc/sim/cell/cell.hpp"
+
+extern char** environ;
+
+namespace hfvc::cli::demo {
+namespace {
+
+namespace fs = std::filesystem;
+namespace cell = hfvc::sim::cell;
+using WallClock = std::chrono::steady_clock;
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kGravity = 9.81;         // the cell's MuJoCo gravity [m/s^2]
+constexpr double kStartHeightM = 0.006;   // finger starts this far above the modeled top face
+constexpr double kLostContactS = 0.05;    // no contact this long counts as lost [s]
+constexpr double kSuccessTiltDeg = 85.0;  // success criteria (issue 6)
+constexpr double kMaxSlipMm = 5.0;
+constexpr double kWallLimitS = 300.0;  // a controller that never exits is killed [s]
+
+/// A UDP port on 127.0.0.1 that was free a moment ago: the controller (the EGM server) binds it,
+/// the cell's robot emulator sends to it. The OS picks it, so parallel trials do not collide.
+std::uint16_t free_udp_port() {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  if (fd < 0) throw std::runtime_error(std::string("demo: socket(): ") + std::strerror(errno));
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t len = sizeof(a);
+  const bool ok = ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof(a)) == 0 &&
+                  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len) == 0;
+  ::close(fd);
+  if (!ok) throw std::runtime_error("demo: cannot find a free UDP port on 127.0.0.1");
+  return ntohs(a.sin_port);
+}
+
+std::string yaml_list(const double* v, int n) {
+  std::ostringstream s;
+  s.precision(9);
+  s << '[';
+  for (int i = 0; i < n; ++i) s << (i ? ", " : "") << v[i];
+  return s.str() + ']';
+}
+
+/// The controller's configuration: the shipped examples/config/block_tilt.yaml with the cell's
+/// loopback ports, the sensor compensation of the cell's tool and the trial's strategy.
+std::string controller_yaml(const TrialSpec& spec, const cell::CellServerSettings& cs,
+                            std::uint16_t egm_port, std::uint16_t rws_port, std::uint16_t rdt_port,
+                            const Eigen::Vector3d& W_p_pivot) {
+  const cell::SensorSettings& tool = cell::CellSettings{}.sensor;  // the nominal tool and bias
+  const double gravity[3] = {0, 0, -tool.tool_mass_kg * kGravity};
+  std::ostringstream y;
+  y.precision(9);
+  y << "robot: {address: 127.0.0.1, bind_address: 127.0.0.1, egm_port: " << egm_port
+    << ", rws_port: " << rws_port << "}\n"
+    << "sensor:\n  type: rdt\n  host: 127.0.0.1\n  port: " << rdt_port << "\n"
+    << "  counts_per_force: " << cs.rdt.counts_per_force << "\n"
+    << "  counts_per_torque: " << cs.rdt.counts_per_torque << "\n"
+    << "  tool:\n"
+    << "    sensor_T_tool: {position: [0, 0, 0.0927], quaternion_wxyz: [0, 0.70710678, "
+       "0.70710678, 0]}\n"
+    << "    bias: " << yaml_list(tool.S_w_bias.data(), 6) << "\n"
+    << "    gravity: " << yaml_list(gravity, 3) << "\n"
+    << "    center_of_mass: " << yaml_list(tool.T_p_com.data(), 3) << "\n"
+    << "limits: {workspace_min: [0.1, -0.3, -0.02], workspace_max: [0.7, 0.3, 0.5]"
+    // Lock step runs the robot's clock as fast as the controller answers, so on a loaded
+    // machine the sensor thread may fall a few robot cycles behind the EGM thread.
+    << (spec.realtime ? "" : ", max_wrench_age: 100") << "}\n"
+    << "realtime: {enabled: false}\n"
+    << "run: {log: " << (fs::path(spec.out_dir) / "controller.csv").string()
+    << ", max_duration_s: " << spec.max_time_s << "}\n"
+    << "task:\n  name: block-tilt\n  strategy: " << spec.strategy << "\n"
+    << "  pivot_x_m: " << W_p_pivot.x() << "\n  pivot_y_m: " << W_p_pivot.y() << "\n"
+    << "  pivot_z_m: " << W_p_pivot.z() << "\n";
+  return y.str();
+}
+
+pid_t spawn(const std::string& program, const std::vector<std::string>& args,
+            const std::string& output_path) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, output_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                   0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  std::vector<char*> argv;
+  argv.push_back(const_cast<char*>(program.c_str()));
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) throw std::runtime_error("demo: cannot start " + program + ": " + std::strerror(rc));
+  return pid;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// The outcome from the ground truth CSV (time_s, tilt_deg, pivot_slip_mm, pivot_lift_mm,
+/// finger_block_contact, finger_cloth_contact, contact_normal_n, ...).
+void judge_truth(const std::string& path, TrialResult& r) {
+  std::ifstream in(path);
+  std::string line;
+  if (!std::getline(in, line)) throw std::runtime_error("demo: no ground truth in " + path);
+  bool touched = false, reached = false;
+  double last_contact_s = 0;
+  while (std::getline(in, line)) {
+    double v[7];
+    if (std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf,%lf", &v[0], &v[1], &v[2], &v[3], &v[4],
+                    &v[5], &v[6]) != 7)
+      continue;
+    const double t = v[0], tilt = v[1], slip = v[2];
+    const bool contact = v[4] > 0.5;
+    r.duration_s = t;
+    r.final_angle_deg = tilt;
+    r.pivot_slip_mm = std::max(r.pivot_slip_mm, slip);
+    r.peak_force_n = std::max(r.peak_force_n, v[6]);
+    reached = reached || tilt >= kSuccessTiltDeg;
+    if (contact) {
+      touched = true;
+      last_contact_s = t;
+    } else if (touched && !reached && t - last_contact_s >= kLostContactS) {
+      r.lost_contact = true;
+    }
+  }
+}
+
+/// The run's log.csv: the controller's cycles (controller.csv) joined with the ground truth at
+/// the same robot time. Forces are norms [N] (commanded on the force axes, measured at the tool);
+/// velocities are the norms of the commanded and measured tool position changes per cycle [m/s].
+void write_log(const std::string& truth_path, const std::string& controller_path,
+               const std::string& log_path) {
+  std::ifstream truth(truth_path), ctrl(controller_path);
+  std::ofstream out(log_path);
+  out << "time_s,tilt_deg,pivot_slip_mm,contact,contact_normal_n,n_af,force_cmd_n,force_meas_n,"
+         "vel_cmd_m_s,vel_meas_m_s\n";
+  std::string tline, cline;
+  std::getline(truth, tline);
+  std::getline(ctrl, cline);
+  double tv[7] = {0, 0, 0, 0, 0, 0, 0};
+  bool have_truth = false;
+  double prev_p[3] = {0, 0, 0}, prev_c[3] = {0, 0, 0}, prev_t = -1;
+  while (std::getline(ctrl, cline)) {
+    std::vector<double> f;
+    std::stringstream ss(cline);
+    for (std::string cell_text; f.size() < 30 && std::getline(ss, cell_text, ',');)
+      f.push_back(std::strtod(cell_text.c_str(), nullptr));
+    if (f.size() < 30) continue;
+    const double t = f[1] / 1000.0;  // tm_ms: the robot's clock, the cell's time
+    // Advance the truth to the last row at or before t.
+    while (!have_truth || tv[0] + 1e-6 < t) {
+      std::streampos at = truth.tellg();
+      if (!std::getline(truth, tline)) break;
+      double v[7];
+      if (std::sscanf(tline.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf,%lf", &v[0], &v[1], &v[2], &v[3],
+                      &v[4], &v[5], &v[6]) != 7)
+        continue;
+      if (have_truth && v[0] > t + 1e-6) {
+        truth.seekg(at);
+        break;
+      }
+      std::copy(v, v + 7, tv);
+      have_truth = true;
+    }
+    const int n_af = static_cast<int>(f[23]);
+    double f_cmd = 0;
+    for (int i = 0; i < n_af; ++i) f_cmd += f[24 + i] * f[24 + i];
+    const double f_meas = std::sqrt(f[17] * f[17] + f[18] * f[18] + f[19] * f[19]);
+    double v_cmd = 0, v_meas = 0;
+    if (prev_t >= 0 && t > prev_t) {
+      for (int i = 0; i < 3; ++i) {
+        v_cmd += (f[10 + i] - prev_c[i]) * (f[10 + i] - prev_c[i]);
+        v_meas += (f[3 + i] - prev_p[i]) * (f[3 + i] - prev_p[i]);
+      }
+      v_cmd = std::sqrt(v_cmd) / (t - prev_t);
+      v_meas = std::sqrt(v_meas) / (t - prev_t);
+    }
+    for (int i = 0; i < 3; ++i) prev_p[i] = f[3 + i], prev_c[i] = f[10 + i];
+    prev_t = t;
+    char row[256];
+    std::snprintf(row, sizeof(row), "%.3f,%.3f,%.3f,%d,%.3f,%d,%.3f,%.3f,%.5f,%.5f\n", t, tv[1],
+                  tv[2], tv[4] > 0.5 ? 1 : 0, tv[6], n_af, std::sqrt(f_cmd), f_meas, v_cmd, v_meas);
+    out << row;
+  }
+}
+
+Failure classify(const TrialResult& r) {
+  if (r.safety_trip) return Failure::kForceTrip;
+  if (r.lost_contact) return Failure::kLostContact;
+  if (r.pivot_slip_mm >= kMaxSlipMm) return Failure::kSlip;
+  if (r.final_angle_deg < kSuccessTiltDeg) return Failure::kStall;
+  return Failure::kNone;
+}
+
+}  // namespace
+
+const char* to_string(Failure f) noexcept {
+  switch (f) {
+    case Failure::kNone:
+      return "none";
+    case Failure::kSlip:
+      return "slip";
+    case Failure::kLostContact:
+      return "lost_contact";
+    case Failure::kForceTrip:
+      return "force_trip";
+    case Failure::kStall:
+      return "stall";
+  }
+  return "unknown";
+}
+
+std::string find_controller() {
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) throw std::runtime_error("demo: cannot find the running program (/proc/self/exe)");
+  const fs::path dir = self.parent_path();
+  for (const fs::path& p : {dir / "hfvc_controller", dir / "hfvc_controller" / "hfvc_controller"})
+    if (fs::is_regular_file(p, ec) && ::access(p.c_str(), X_OK) == 0) return p.string();
+  throw std::runtime_error("demo: hfvc_controller not found in " + dir.string() + " or " +
+                           (dir / "hfvc_controller").string() + " (use --controller PATH)");
+}
+
+TrialResult run_trial(const TrialSpec& spec, const std::function<void(const Progress&)>& progress) {
+  fs::create_directories(spec.out_dir);
+  const TrialWorld& w = spec.world;
+  cell::CellServerSettings cs;
+  cs.lock_step = !spec.realtime;
+  cs.world.block.size_m = w.edge_m;
+  cs.world.block.mass_kg = w.mass_kg;
+  cs.world.block.friction_table = w.mu_table;
+  cs.world.block.friction_finger = w.mu_finger;
+  const cell::CellSettings nominal;
+  cs.world.block.x_m = nominal.block.x_m + w.block_offset_m.x();
+  cs.world.block.y_m = nominal.block.y_m + w.block_offset_m.y();
+  cs.world.sensor.S_w_bias += w.bias_error;
+  cs.rdt.noise.force_sigma = w.force_sigma_n;
+  cs.rdt.noise.seed = w.seed;
+  cs.serve_can = false;
+  cs.truth_csv_path = (fs::path(spec.out_dir) / "truth.csv").string();
+  // The model: the nominal block where it should be; the finger starts above the model's hand
+  // point (0.1 L inside the pivot edge), off by the trial's hand error.
+  const double L = nominal.block.size_m;
+  const Eigen::Vector3d W_p_pivot(nominal.block.x_m + L / 2, nominal.block.y_m,
+                                  nominal.table_top_z_m + nominal.cloth.thickness_m);
+  Eigen::Isometry3d W_T_start = cell::home_tool_pose(nominal);
+  W_T_start.translation() =
+      W_p_pivot + Eigen::Vector3d(-0.1 * L, 0, L + nominal.finger.radius_m + kStartHeightM) +
+      w.hand_offset_m;
+  cs.W_T_tool_start = W_T_start;
+  cs.egm.sensor_address = "127.0.0.1";
+  cs.egm.sensor_port = free_udp_port();
+
+  const WallClock::time_point t0 = WallClock::now();
+  TrialResult r;
+  {
+    cell::Cell c(cs);
+    const std::string config_path = (fs::path(spec.out_dir) / "controller.yaml").string();
+    std::ofstream(config_path) << controller_yaml(
+        spec, c.settings(), cs.egm.sensor_port, c.robot().rws().port(), c.rdt().port(), W_p_pivot);
+    const std::string output = (fs::path(spec.out_dir) / "controller.txt").string();
+    const pid_t pid = spawn(spec.controller, {"--config", config_path}, output);
+    int status = 0;
+    bool primed = spec.realtime;
+    for (;;) {
+      // Lock step: the sensor emulator emits only as robot cycles run, and those start with the
+      // EGM session, after the controller's sensor has started. Its start needs one record: the
+      // first sample (1 ms, the block at rest) goes out as soon as the controller asks for it.
+      if (!primed && c.rdt().streaming() && c.status().simulation.robot_cycles == 0) {
+        c.rdt().advance_to(1.0 / cs.rdt.rate_hz);
+        primed = true;
+      }
+      const pid_t done = ::waitpid(pid, &status, WNOHANG);
+      if (done == pid) break;
+      if (done < 0 && errno != EINTR)
+        throw std::runtime_error(std::string("demo: waitpid: ") + std::strerror(errno));
+      if (std::chrono::duration<double>(WallClock::now() - t0).count() > kWallLimitS) {
+        ::kill(pid, SIGKILL);
+        ::waitpid(pid, &status, 0);
+        throw std::runtime_error("demo: hfvc_controller did not finish within " +
+                                 std::to_string(kWallLimitS) + " s (see " + output + ")");
+      }
+      if (progress && primed) {
+        const cell::GroundTruth g = c.ground_truth();
+        progress(Progress{g.time_s, g.tilt_rad * 180 / kPi, g.pivot_slip_m * 1e3,
+                          g.finger.block_normal_force_n, g.finger.touching_block});
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(primed ? 100 : 2));
+    }
+    r.controller_exit = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    const std::string text = read_text(output);
+    const std::size_t at = text.find("stopped: ");
+    if (at != std::string::npos) r.controller_stop = text.substr(at, text.find('\n', at) - at);
+    if (r.controller_exit == 2)
+      throw std::runtime_error("demo: hfvc_controller could not start (see " + output + ")");
+  }  // the cell stops here and closes the truth CSV
+  r.wall_s = std::chrono::duration<double>(WallClock::now() - t0).count();
+  r.safety_trip = r.controller_stop.find("safety trip") != std::string::npos;
+  judge_truth(cs.truth_csv_path, r);
+  write_log(cs.truth_csv_path, (fs::path(spec.out_dir) / "controller.csv").string(),
+            (fs::path(spec.out_dir) / "log.csv").string());
+  r.failure = classify(r);
+  r.success = r.failure == Failure::kNone;
+  return r;
+}
+
+std::string to_json(const TrialResult& r, const std::string& strategy) {
+  std::string stop;
+  for (char ch : r.controller_stop) {
+    if (ch == '"' || ch == '\\') stop += '\\';
+    stop += ch;
+  }
+  char buf[1024];
+  std::snprintf(buf, sizeof(buf),
+                "{\"strategy\": \"%s\", \"success\": %s, \"failure\": \"%s\", "
+                "\"final_angle_deg\": %.3f, \"peak_force_N\": %.3f, \"pivot_slip_mm\": %.3f, "
+                "\"lost_contact\": %s, \"safety_trip\": %s, \"duration_s\": %.3f, "
+                "\"wall_s\": %.3f, \"controller_exit\": %d, \"controller_stop\": \"%s\"}",
+                strategy.c_str(), r.success ? "true" : "false", to_string(r.failure),
+                r.final_angle_deg, r.peak_force_n, r.pivot_slip_mm,
+                r.lost_contact ? "true" : "false", r.safety_trip ? "true" : "false", r.duration_s,
+                r.wall_s, r.controller_exit, stop.c_str());
+  return buf;
+}
+
+}  // namespace hfvc::cli::demo

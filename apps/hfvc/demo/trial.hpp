@@ -1,0 +1,76 @@
+/// @file
+/// @brief One block-tilt trial of `hfvc demo`: the simulated cell in this process, the controller
+/// (`hfvc_controller`, a child process, with a generated configuration) on loopback, then the
+/// outcome judged from the cell's ground truth.
+///
+/// Frames: W is the robot's base frame (z up), the pivot edge along y. Units are SI except where a
+/// name says `_deg` or `_mm` (the user-facing summary).
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+namespace hfvc::cli::demo {
+
+/// The real block and sensor (the model the controller uses is the nominal one, see TrialSpec).
+struct TrialWorld {
+  double edge_m = 0.075;
+  double mass_kg = 0.5;
+  double mu_table = 0.8;
+  double mu_finger = 0.8;
+  Eigen::Vector2d block_offset_m = Eigen::Vector2d::Zero();  ///< real minus modeled x, y [m]
+  Eigen::Vector3d hand_offset_m = Eigen::Vector3d::Zero();   ///< start pose error [m]
+  Eigen::Matrix<double, 6, 1> bias_error = Eigen::Matrix<double, 6, 1>::Zero();  ///< [N, Nm]
+  double force_sigma_n = 0.03;  ///< sensor noise [N]
+  std::uint64_t seed = 1;       ///< sensor noise seed
+};
+
+/// How one trial runs.
+struct TrialSpec {
+  std::string strategy = "hybrid";  ///< hybrid | velocity | force
+  TrialWorld world;
+  bool realtime = false;     ///< false: lock step on the cell's clock
+  double max_time_s = 12.0;  ///< cell time after which the controller stops (a stall) [s]
+  std::string out_dir;       ///< truth.csv, controller.yaml, controller.csv, controller.txt
+  std::string controller;    ///< path of hfvc_controller
+};
+
+/// Why a trial failed (kNone: it succeeded).
+enum class Failure { kNone, kSlip, kLostContact, kForceTrip, kStall };
+const char* to_string(Failure f) noexcept;
+
+/// What a trial did, judged from the cell's ground truth and the controller's outcome.
+struct TrialResult {
+  bool success = false;
+  Failure failure = Failure::kStall;
+  double final_angle_deg = 0;
+  double peak_force_n = 0;      ///< largest finger-block normal force
+  double pivot_slip_mm = 0;     ///< largest horizontal slip of the pivot edge
+  bool lost_contact = false;    ///< no finger-block contact for 50 ms or more before 85 deg
+  bool safety_trip = false;     ///< the controller stopped on a safety trip
+  double duration_s = 0;        ///< cell time of the run [s]
+  double wall_s = 0;            ///< wall time of the run [s]
+  int controller_exit = -1;     ///< hfvc_controller's exit status
+  std::string controller_stop;  ///< its "stopped: ..." line
+};
+
+/// Live state for a progress line (called about 10 times a second of wall time).
+struct Progress {
+  double time_s = 0, tilt_deg = 0, slip_mm = 0, normal_force_n = 0;
+  bool contact = false;
+};
+
+/// Finds hfvc_controller next to the running program (same folder, or the build tree's
+/// ../hfvc_controller/). @throws std::runtime_error naming the places searched.
+std::string find_controller();
+
+/// Runs one trial. @throws std::runtime_error when the cell or the controller cannot start
+/// (the message names what failed and the controller's output file).
+TrialResult run_trial(const TrialSpec& spec, const std::function<void(const Progress&)>& progress);
+
+/// The trial's outcome as a JSON object (the `--summary` file).
+std::string to_json(const TrialResult& r, const std::string& strategy);
+
+}  // namespace hfvc::cli::demo

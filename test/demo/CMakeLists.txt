@@ -1,0 +1,11 @@
+# Tests of the block-tilt task (examples/block_tilt) and of `hfvc demo` (apps/hfvc/cmd_demo.cpp).
+if(TARGET hfvc::block_tilt)
+  hfvc_add_gtest(test_block_tilt_task SOURCES test_block_tilt_task.cpp LIBS hfvc::block_tilt)
+endif()
+
+# `hfvc demo block-tilt`, run as the real built programs (the cell in hfvc, hfvc_controller).
+if(TARGET hfvc_cli AND TARGET hfvc::block_tilt AND TARGET hfvc::sim_cell)
+  hfvc_add_gtest(test_cli_demo SOURCES test_cli_demo.cpp)
+  target_compile_definitions(test_cli_demo PRIVATE HFVC_CLI="$<TARGET_FILE:hfvc_cli>")
+  add_dependencies(test_cli_demo hfvc_cli hfvc_controller)
+endif()

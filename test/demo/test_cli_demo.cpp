@@ -1,0 +1,84 @@
+// `hfvc demo block-tilt` as the real programs run it: the simulated cell (lock step on its own
+// clock) in hfvc, hfvc_controller spawned next to it, EGM, RWS and RDT on loopback. Each run is
+// judged by the demo from the cell's ground truth; these tests read its --summary JSON.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "io/run_command.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using hfvc::test::run_command;
+
+struct DemoRun {
+  int exit_code = -1;
+  std::string summary, output;
+};
+
+DemoRun demo(const std::string& name, std::vector<std::string> args) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("hfvc_test_demo_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string summary = (dir / "summary.json").string();
+  std::vector<std::string> argv = {HFVC_CLI,    "demo",  "block-tilt",
+                                   "--no-plot", "--out", (dir / "out").string(),
+                                   "--summary", summary};
+  argv.insert(argv.end(), args.begin(), args.end());
+  const hfvc::test::CommandResult r = run_command(argv, dir.string());
+  DemoRun run{r.exit_code, hfvc::test::read_whole_file(summary), r.out + r.err};
+  if (!::testing::Test::HasFailure()) fs::remove_all(dir);
+  return run;
+}
+
+/// The number after "key": in the summary JSON (NaN when missing).
+double number(const std::string& json, const std::string& key) {
+  const std::size_t at = json.find("\"" + key + "\": ");
+  return at == std::string::npos ? std::nan("") : std::stod(json.substr(at + key.size() + 4));
+}
+
+TEST(DemoBlockTilt, NominalRunReachesTheGoal) {
+  const DemoRun r = demo("nominal", {});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.summary.find("\"success\": true"), std::string::npos) << r.summary;
+  EXPECT_GE(number(r.summary, "final_angle_deg"), 85.0) << r.summary;
+  EXPECT_LT(number(r.summary, "pivot_slip_mm"), 5.0) << r.summary;
+  EXPECT_NE(r.summary.find("\"lost_contact\": false"), std::string::npos) << r.summary;
+  EXPECT_NE(r.summary.find("\"safety_trip\": false"), std::string::npos) << r.summary;
+  EXPECT_GT(number(r.summary, "peak_force_N"), 0.0) << r.summary;
+  EXPECT_GT(number(r.summary, "duration_s"), 0.0) << r.summary;
+}
+
+TEST(DemoBlockTilt, HybridControlSucceedsOnABlockUnlikeTheModel) {
+  // 5 % larger, 20 % heavier, other friction than the model's 0.8, the hand off by millimetres.
+  const DemoRun r =
+      demo("perturbed", {"--block-edge", "0.079", "--block-mass", "0.6", "--table-friction", "0.9",
+                         "--finger-friction", "0.7", "--hand-offset-mm", "1.5", "-1", "1"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.summary.find("\"success\": true"), std::string::npos) << r.summary;
+  EXPECT_GE(number(r.summary, "final_angle_deg"), 85.0) << r.summary;
+}
+
+TEST(DemoBlockTilt, VelocityControlFailsOnABlockTenPercentLarger) {
+  // The planned arc turns about the modeled pivot edge, 3.75 mm from the real one: the finger
+  // digs into the block until the wrench limit trips.
+  const DemoRun r = demo("velocity_large", {"--strategy", "velocity", "--block-edge", "0.0825"});
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.summary.find("\"success\": false"), std::string::npos) << r.summary;
+  EXPECT_NE(r.summary.find("\"failure\": \"force_trip\""), std::string::npos) << r.summary;
+  EXPECT_NE(r.summary.find("\"safety_trip\": true"), std::string::npos) << r.summary;
+  EXPECT_LT(number(r.summary, "final_angle_deg"), 85.0) << r.summary;
+}
+
+TEST(DemoBlockTilt, BadOptionsAreUsageErrors) {
+  const DemoRun r = demo("bad", {"--strategy", "admittance"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("strategy"), std::string::npos) << r.output;
+}
+
+}  // namespace
