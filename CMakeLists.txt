@@ -26,6 +26,7 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(HfvcWarnings)
+include(HfvcPackaging)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
@@ -41,7 +42,6 @@ target_compile_features(hfvc INTERFACE cxx_std_17)
 install(TARGETS hfvc EXPORT hfvc-targets)
 install(DIRECTORY include/hfvc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
-set(HFVC_EXPORTED_COMPONENTS "")
 add_subdirectory(src)
 if(HFVC_BUILD_CONTROLLER AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/controller/CMakeLists.txt)
   add_subdirectory(controller)
@@ -64,6 +64,9 @@ if(HFVC_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists
 endif()
 
 # ---- Packaging: find_package(hfvc) -------------------------------------------------------------
+# Compiled parts register with hfvc_install_component() (cmake/HfvcPackaging.cmake).
+hfvc_check_exported_dependencies()
+hfvc_collect_exported_dependencies()
 install(EXPORT hfvc-targets NAMESPACE hfvc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hfvc)
 configure_package_config_file(cmake/hfvc-config.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/hfvc-config.cmake

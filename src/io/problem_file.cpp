@@ -1,0 +1,281 @@
+#include "hfvc/io/problem_file.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "json_writer.hpp"
+
+namespace hfvc::io {
+namespace {
+
+using nlohmann::json;
+
+/// Largest dimension a file may declare; keeps every derived count far from int overflow.
+constexpr long long kMaxDimension = 1 << 16;
+/// Largest problem file read; the paper's problems take a few kB.
+constexpr std::size_t kMaxFileBytes = std::size_t{64} << 20;
+
+[[noreturn]] void fail(const std::string& message) {
+  throw ProblemFileError(message);
+}
+
+/// A short description of a JSON value for error messages: numbers and strings verbatim
+/// (strings truncated), other values by their type.
+std::string describe(const json& j) {
+  if (j.is_number()) return j.dump();
+  if (j.is_string()) {
+    std::string s = j.dump(-1, ' ', false, json::error_handler_t::replace);
+    return s.size() > 40 ? s.substr(0, 37) + "...\"" : s;
+  }
+  return std::string("a value of type ") + j.type_name();
+}
+
+const json* find(const json& root, const char* key) {
+  const auto it = root.find(key);
+  return it == root.end() ? nullptr : &*it;
+}
+
+const json& require(const json& root, const char* key) {
+  const json* j = find(root, key);
+  if (j == nullptr) fail(std::string(key) + ": missing");
+  return *j;
+}
+
+/// An integer-valued dimension in [min_value, kMaxDimension]; @p fallback when absent and
+/// optional (fallback >= 0).
+int read_dimension(const json& root, const char* key, long long min_value, int fallback = -1) {
+  const json* j = find(root, key);
+  if (j == nullptr) {
+    if (fallback >= 0) return fallback;
+    fail(std::string(key) + ": missing");
+  }
+  const std::string expected =
+      std::string(key) + ": must be an integer >= " + std::to_string(min_value);
+  bool integral = j->is_number_integer();
+  if (j->is_number_float()) {
+    const double d = j->get<double>();
+    integral = d == std::floor(d);
+  }
+  if (!integral) fail(expected + ", got " + describe(*j));
+  // As a double: exact for every integer near the bounds, and safe for huge unsigned values.
+  const double value = j->get<double>();
+  if (value < static_cast<double>(min_value)) fail(expected + ", got " + describe(*j));
+  if (value > static_cast<double>(kMaxDimension))
+    fail(std::string(key) + ": must be an integer <= " + std::to_string(kMaxDimension) + ", got " +
+         describe(*j));
+  return static_cast<int>(value);
+}
+
+/// A number; parsed JSON holds finite ones only (an overflow is reported by parse_problem()).
+double read_number(const json& j, const std::string& where) {
+  if (!j.is_number()) fail(where + ": expected a number, got " + describe(j));
+  return j.get<double>();
+}
+
+const json& require_array(const json& root, const char* key, const char* what) {
+  const json& j = require(root, key);
+  if (!j.is_array()) fail(std::string(key) + ": expected " + what + ", got " + describe(j));
+  return j;
+}
+
+/// A flat array of @p size numbers; @p size_reason says where the size comes from.
+Eigen::VectorXd read_vector(const json& root, const char* key, Eigen::Index size,
+                            const char* size_reason) {
+  const json& j = require_array(root, key, "an array of numbers");
+  if (static_cast<Eigen::Index>(j.size()) != size)
+    fail(std::string(key) + ": has " + std::to_string(j.size()) + " entries, expected " +
+         std::to_string(size) + " (" + size_reason + ")");
+  Eigen::VectorXd x(size);
+  for (Eigen::Index i = 0; i < size; ++i)
+    x(i) = read_number(j[static_cast<std::size_t>(i)],
+                       std::string(key) + "[" + std::to_string(i) + "]");
+  return x;
+}
+
+/// An array of rows of @p cols numbers each; `[]` has no rows. With @p rows >= 0 the number of
+/// rows must be @p rows (@p rows_reason says why).
+Eigen::MatrixXd read_matrix(const json& root, const char* key, Eigen::Index rows, Eigen::Index cols,
+                            const char* rows_reason = "") {
+  const json& j = require_array(root, key, "an array of rows");
+  const auto n_rows = static_cast<Eigen::Index>(j.size());
+  if (rows >= 0 && n_rows != rows)
+    fail(std::string(key) + ": has " + std::to_string(n_rows) + " rows, expected " +
+         std::to_string(rows) + " (" + rows_reason + ")");
+  Eigen::MatrixXd M(n_rows, cols);
+  for (Eigen::Index i = 0; i < n_rows; ++i) {
+    const json& row = j[static_cast<std::size_t>(i)];
+    const std::string row_name = std::to_string(i);
+    if (!row.is_array())
+      fail(std::string(key) + ": row " + row_name + " is " + describe(row) +
+           ", expected an array of " + std::to_string(cols) + " numbers");
+    if (static_cast<Eigen::Index>(row.size()) != cols)
+      fail(std::string(key) + ": row " + row_name + " has " + std::to_string(row.size()) +
+           " entries, expected " + std::to_string(cols));
+    for (Eigen::Index c = 0; c < cols; ++c)
+      M(i, c) = read_number(row[static_cast<std::size_t>(c)],
+                            std::string(key) + "[" + row_name + "][" + std::to_string(c) + "]");
+  }
+  return M;
+}
+
+/// Where a number too large for a double sits in @p text, as "F[2]" or "N_all[1][2]": nlohmann
+/// stops at such a number (JSON has no Inf), so the text is parsed again by a SAX handler that
+/// tracks the path of the value being read.
+class PathTracker : public nlohmann::json_sax<json> {
+ public:
+  std::string path() const {
+    std::string p;
+    for (const Frame& f : frames_)
+      p += f.array ? "[" + std::to_string(f.index) + "]" : (p.empty() ? "" : ".") + f.key;
+    return p;
+  }
+
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(number_integer_t) override { return value(); }
+  bool number_unsigned(number_unsigned_t) override { return value(); }
+  bool number_float(number_float_t, const string_t&) override { return value(); }
+  bool string(string_t&) override { return value(); }
+  bool binary(binary_t&) override { return value(); }
+  bool start_object(std::size_t) override { return open(false); }
+  bool key(string_t& k) override {
+    frames_.back().key = k;
+    return true;
+  }
+  bool end_object() override { return close(); }
+  bool start_array(std::size_t) override { return open(true); }
+  bool end_array() override { return close(); }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override {
+    return false;
+  }
+
+ private:
+  struct Frame {
+    bool array = false;
+    std::size_t index = 0;  ///< of the element being read, in an array
+    std::string key;        ///< of the member being read, in an object
+  };
+  bool value() {
+    if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+    return true;
+  }
+  bool open(bool array) {
+    frames_.push_back({array, 0, {}});
+    return true;
+  }
+  bool close() {
+    frames_.pop_back();
+    return value();
+  }
+  std::vector<Frame> frames_;
+};
+
+std::string strip_json_exception_prefix(const std::string& what) {
+  // "[json.exception.parse_error.101] parse error at line 1, ..." -> "parse error at line 1, ..."
+  const auto end = what.find("] ");
+  return what.rfind("[json.exception.", 0) == 0 && end != std::string::npos ? what.substr(end + 2)
+                                                                            : what;
+}
+
+}  // namespace
+
+Problem parse_problem(std::string_view json_text) {
+  json root;
+  try {
+    root = json::parse(json_text.begin(), json_text.end());
+  } catch (const json::parse_error& e) {
+    fail("not JSON: " + strip_json_exception_prefix(e.what()));
+  } catch (const json::out_of_range& e) {  // 406: a number beyond the range of a double
+    PathTracker tracker;
+    json::sax_parse(json_text.begin(), json_text.end(), &tracker);
+    const std::string where = tracker.path();
+    fail((where.empty() ? std::string("value") : where) + ": not a finite number (" +
+         strip_json_exception_prefix(e.what()) + ")");
+  }
+  if (!root.is_object())
+    fail("not a problem file: expected a JSON object at the top level, got " + describe(root));
+
+  const json& format = require(root, "format");
+  if (!format.is_string() || format.get<std::string>() != kProblemFormat)
+    fail("format: expected \"" + std::string(kProblemFormat) + "\", got " + describe(format));
+
+  Problem p;
+  if (const json* name = find(root, "name")) {
+    if (!name->is_string()) fail("name: expected a string, got " + describe(*name));
+    p.name = name->get<std::string>();
+  }
+  p.n_u = read_dimension(root, "n_u", 0);
+  p.n_a = read_dimension(root, "n_a", 1);
+  p.n_lambda = read_dimension(root, "n_lambda", 0);
+  p.n_sliding = read_dimension(root, "n_sliding", 0, 0);
+
+  p.N_all = read_matrix(root, "N_all", p.n_contact(), p.n(), "n_lambda + n_sliding");
+  p.G = read_matrix(root, "G", -1, p.n());
+  p.b_G = read_vector(root, "b_G", p.G.rows(), "the rows of G");
+  p.F = read_vector(root, "F", p.n(), "n = n_u + n_a");
+  p.A = read_matrix(root, "A", -1, p.n_force());
+  p.b_A = read_vector(root, "b_A", p.A.rows(), "the rows of A");
+  const bool has_Aeq = find(root, "Aeq") != nullptr;
+  const bool has_beq = find(root, "beq") != nullptr;
+  if (has_Aeq != has_beq)
+    fail(has_Aeq ? "beq: missing (Aeq is given)" : "Aeq: missing (beq is given)");
+  if (has_Aeq) {
+    p.Aeq = read_matrix(root, "Aeq", -1, p.n_force());
+    p.beq = read_vector(root, "beq", p.Aeq.rows(), "the rows of Aeq");
+  } else {
+    p.Aeq.resize(0, p.n_force());
+    p.beq.resize(0);
+  }
+
+  try {
+    p.validate();
+  } catch (const std::invalid_argument& e) {
+    fail(e.what());
+  }
+  return p;
+}
+
+Problem read_problem_file(const std::string& path) {
+  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
+                                                             &std::fclose);
+  if (!file) fail("cannot read " + path + ": " + std::strerror(errno));
+  std::string text;
+  char buffer[65536];
+  std::size_t n = 0;
+  while ((n = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) {
+    text.append(buffer, n);
+    if (text.size() > kMaxFileBytes)  // e.g. /dev/zero: refuse rather than read forever
+      fail("cannot read " + path + ": larger than " + std::to_string(kMaxFileBytes >> 20) + " MiB");
+  }
+  if (std::ferror(file.get())) fail("cannot read " + path + ": " + std::strerror(errno));
+  return parse_problem(text);
+}
+
+std::string format_problem(const Problem& problem) {
+  problem.validate();
+  detail::JsonObjectWriter w;
+  w.add_string("format", kProblemFormat);
+  if (!problem.name.empty()) w.add_string("name", problem.name);
+  w.add_int("n_u", problem.n_u);
+  w.add_int("n_a", problem.n_a);
+  w.add_int("n_lambda", problem.n_lambda);
+  w.add_int("n_sliding", problem.n_sliding);
+  w.add_matrix("N_all", problem.N_all);
+  w.add_matrix("G", problem.G);
+  w.add_vector("b_G", problem.b_G);
+  w.add_vector("F", problem.F);
+  w.add_matrix("A", problem.A);
+  w.add_vector("b_A", problem.b_A);
+  if (problem.m_eq() > 0) {
+    w.add_matrix("Aeq", problem.Aeq);
+    w.add_vector("beq", problem.beq);
+  }
+  return w.finish();
+}
+
+}  // namespace hfvc::io
