@@ -2,12 +2,17 @@
 // 1-degree steps: one table row per step, then the largest change of the velocity direction
 // between consecutive steps with and without passing the previous action to Solver::solve.
 //
-// Usage: example_block_tilting [--gravity-at-com]
+// Usage: example_block_tilting [--gravity-at-com] [--min-normal-force N]
+//
+// With the authors' 10 N minimum hand force no force command keeps every guard past 67 degrees
+// (the hand cannot push that hard there without the block slipping on the table); a smaller bound,
+// e.g. --min-normal-force 1, solves the whole tilt.
 #include "hfvc/model/block_tilting.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 #include "hfvc/model/scene_model.hpp"
@@ -19,6 +24,14 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--gravity-at-com") == 0) {
       setup.gravity_at_com = true;
+    } else if (std::strcmp(argv[i], "--min-normal-force") == 0 && i + 1 < argc) {
+      char* end = nullptr;
+      setup.min_hand_normal_force = std::strtod(argv[++i], &end);
+      if (*end != '\0' || !(setup.min_hand_normal_force >= 0)) {
+        std::fprintf(stderr, "example_block_tilting: --min-normal-force: expected N >= 0, got %s\n",
+                     argv[i]);
+        return 2;
+      }
     } else {
       std::fprintf(stderr, "example_block_tilting: unknown argument %s\n", argv[i]);
       return 2;
@@ -26,8 +39,9 @@ int main(int argc, char** argv) {
   }
   const double kDeg = std::acos(-1.0) / 180.0;
   const hfvc::model::Sweep& sweep = hfvc::model::kBlockTiltingSweep;
-  std::printf("block tilting, gravity at the %s\n",
-              setup.gravity_at_com ? "centre of mass" : "object frame origin (the authors')");
+  std::printf("block tilting, gravity at the %s, hand normal force >= %g N\n",
+              setup.gravity_at_com ? "centre of mass" : "object frame origin (the authors')",
+              setup.min_hand_normal_force);
   hfvc::examples::print_header("tilt[deg]");
 
   const hfvc::model::SceneModel first(hfvc::model::block_tilting_scene(setup, 0.0));

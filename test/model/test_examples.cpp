@@ -52,6 +52,26 @@ TEST(BlockTiltingExample, SolvesEveryFeasibleStepWithOneVelocityDirection) {
   EXPECT_EQ(solved, 68);  // 0 to 67 degrees
 }
 
+TEST(BlockTiltingExample, ASmallerHandForceBoundSolvesTheWholeTilt) {
+  // Past 67 degrees the authors' 10 N bound cannot be met; with 1 N every step from 0 to 90 solves,
+  // with gravity at the frame origin (the authors') and at the true centre of mass (the demo's).
+  for (const bool at_com : {false, true}) {
+    BlockTiltingSetup setup;
+    setup.min_hand_normal_force = 1.0;
+    setup.gravity_at_com = at_com;
+    Solver solver(build_problem(block_tilting_scene(setup, 0.0)));
+    Action action = solver.make_action(), previous = action;
+    for (int k = 0; k < kBlockTiltingSweep.steps(); ++k) {
+      const Problem problem =
+          build_problem(block_tilting_scene(setup, kBlockTiltingSweep.at(k) * kDeg));
+      ASSERT_EQ(solver.solve(problem, action, k > 0 ? &previous : nullptr), Status::kSolved)
+          << "tilt " << kBlockTiltingSweep.at(k) << (at_com ? " (gravity at the centre)" : "");
+      EXPECT_EQ(action.n_av, 1);
+      previous = action;
+    }
+  }
+}
+
 TEST(BlockTiltingExample, PreviousActionKeepsTheDirectionContinuous) {
   const BlockTiltingSetup setup;
   Solver solver(build_problem(block_tilting_scene(setup, 0.0)));
