@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "hfvc/control/actuation_map.hpp"
+#include "hfvc/control/controller_config.hpp"
 #include "hfvc/examples/block_tilt_task.hpp"
 
 namespace {
@@ -143,6 +144,24 @@ TEST(BlockTiltTask, ForceStrategyForceControlsEveryLinearAxis) {
   EXPECT_TRUE(sp.T_v_set.isZero());
   // The planned push holds the finger on the block: down, at least the minimum normal force.
   EXPECT_LT(sp.a_f_set[2], -0.99 * s.min_normal_force_n);
+}
+
+}  // namespace
+
+namespace {
+
+// The shipped configurations load, and their task sections build the task (a key the task does
+// not know would throw here, at set-up, naming the key).
+TEST(BlockTiltConfig, ShippedConfigurationsLoadAndBuildTheirTask) {
+  const auto config = hfvc::control::load_controller_config(std::string(HFVC_SOURCE_DIR) +
+                                                            "/examples/config/block_tilt.yaml");
+  EXPECT_EQ(config.task, "block-tilt");
+  EXPECT_NE(hfvc::examples::make_block_tilt_task(config.task_parameters), nullptr);
+  EXPECT_NO_THROW(hfvc::control::load_controller_config(std::string(HFVC_SOURCE_DIR) +
+                                                        "/examples/config/controller.yaml"));
+  hfvc::control::TaskParameters unknown = config.task_parameters;
+  unknown["no_such_key"] = "1";
+  EXPECT_THROW(hfvc::examples::make_block_tilt_task(unknown), std::invalid_argument);
 }
 
 }  // namespace

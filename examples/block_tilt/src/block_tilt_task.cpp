@@ -109,6 +109,8 @@ BlockTiltSettings block_tilt_settings(const control::TaskParameters& p) {
       s.finger_radius_m = v;
     else if (key == "min_normal_force_n")
       s.min_normal_force_n = v;
+    else if (key == "final_normal_force_n")
+      s.final_normal_force_n = v;
     else if (key == "rate_rad_s")
       s.rate_rad_s = v;
     else if (key == "target_tilt_deg")
