@@ -22,7 +22,7 @@ struct Info {
   double equality_residual = 0;  ///< max |Aeq [lambda; f] - beq|
   /// min over guard rows of (b_A - A [lambda; f]) / ||A_i|| [N]; +inf without guards
   double min_guard_slack = std::numeric_limits<double>::infinity();
-  double solve_time_us = 0;      ///< wall time of the solve [us]; the one non-reproducible field
+  double solve_time_us = 0;  ///< wall time of the solve [us]; the one non-reproducible field
 };
 
 /// A hybrid force-velocity action (Hou & Mason, ICRA 2019, eqs. 10-22).

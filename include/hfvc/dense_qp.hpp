@@ -85,7 +85,7 @@ class DenseQP {
             l = j;
           }
         const double zn = -C.row(p).dot(z);  // z^T n_p
-        const bool primal = zn > 1e-18;  // zn = ||J_2^T n_p||^2, rows have unit length
+        const bool primal = zn > 1e-18;      // zn = ||J_2^T n_p||^2, rows have unit length
         const double t2 = primal ? -s_p / zn : std::numeric_limits<double>::infinity();
         const double t = std::min(t1, t2);
         if (!std::isfinite(t)) return QpStatus::kInfeasible;

@@ -36,9 +36,9 @@ struct Dimensions {
   bool matches(const Problem& p) const noexcept {
     return p.n_u == n_u && p.n_a == n_a && p.n_lambda == n_lambda && p.n_sliding == n_sliding &&
            p.n_G() == n_G && p.m() == m && p.m_eq() == m_eq && p.N_all.rows() == n_contact() &&
-           p.N_all.cols() == n() && p.G.cols() == n() && p.b_G.size() == n_G &&
-           p.F.size() == n() && p.A.cols() == n_force() && p.b_A.size() == m &&
-           p.Aeq.cols() == n_force() && p.beq.size() == m_eq;
+           p.N_all.cols() == n() && p.G.cols() == n() && p.b_G.size() == n_G && p.F.size() == n() &&
+           p.A.cols() == n_force() && p.b_A.size() == m && p.Aeq.cols() == n_force() &&
+           p.beq.size() == m_eq;
   }
 
   /// @throws std::invalid_argument naming the dimension that is out of range.
@@ -46,8 +46,7 @@ struct Dimensions {
     auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
     if (n_u < 0) fail("n_u: must be >= 0, got " + std::to_string(n_u));
     if (n_a < 1 || n_a > kMaxActuated)
-      fail("n_a: must be in [1, " + std::to_string(kMaxActuated) + "], got " +
-           std::to_string(n_a));
+      fail("n_a: must be in [1, " + std::to_string(kMaxActuated) + "], got " + std::to_string(n_a));
     if (n_lambda < 0) fail("n_lambda: must be >= 0, got " + std::to_string(n_lambda));
     if (n_sliding < 0) fail("n_sliding: must be >= 0, got " + std::to_string(n_sliding));
     if (n_G < 0 || m < 0 || m_eq < 0) fail("n_G, m and m_eq must be >= 0");

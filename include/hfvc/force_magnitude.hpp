@@ -45,16 +45,16 @@ class ForceMagnitude {
   void compute_residuals(const Problem& p, Action& action) noexcept;
 
   Dimensions dims_;
-  Eigen::MatrixXd A_bar_;  // m x n_contact: A_lambda - A_fa N_a^T
-  Eigen::VectorXd b_bar_;  // m: b_A + A_fa F_a
+  Eigen::MatrixXd A_bar_;     // m x n_contact: A_lambda - A_fa N_a^T
+  Eigen::VectorXd b_bar_;     // m: b_A + A_fa F_a
   Eigen::VectorXd row_norm_;  // m: ||A_i|| over [lambda; f]
-  Eigen::MatrixXd Et_;     // E^T with unit columns, n_x x m_E
-  Eigen::MatrixXd rhs_;    // m_E x (1 + n_a): [h_0, H], rhs(eta) = h_0 + H eta
-  Eigen::MatrixXd X_;      // n_x x (1 + n_a): x(eta) = X(:, 0) + X(:, 1:) eta
-  Eigen::MatrixXd cons_;   // consistency rows [c_0, C_m]: c_0 + C_m eta = 0
-  Eigen::MatrixXd Ct_;     // C_m^T with unit columns, n_a x m_E
-  Eigen::VectorXd c_rhs_;  // -c_0 scaled
-  Eigen::MatrixXd P_;      // n_af x n_z
+  Eigen::MatrixXd Et_;        // E^T with unit columns, n_x x m_E
+  Eigen::MatrixXd rhs_;       // m_E x (1 + n_a): [h_0, H], rhs(eta) = h_0 + H eta
+  Eigen::MatrixXd X_;         // n_x x (1 + n_a): x(eta) = X(:, 0) + X(:, 1:) eta
+  Eigen::MatrixXd cons_;      // consistency rows [c_0, C_m]: c_0 + C_m eta = 0
+  Eigen::MatrixXd Ct_;        // C_m^T with unit columns, n_a x m_E
+  Eigen::VectorXd c_rhs_;     // -c_0 scaled
+  Eigen::MatrixXd P_;         // n_af x n_z
   Eigen::VectorXd eta0_, eta_, work_;
   Eigen::MatrixXd G_eta_;  // m x n_a
   Eigen::VectorXd g_;      // m

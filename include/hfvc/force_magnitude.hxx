@@ -52,7 +52,7 @@ inline Status ForceMagnitude::solve(const Problem& p, const Settings& settings,
   const Index n_x = nl + n_av, m_E = nu + na + m_eq;
   const double tol = settings.rank_tolerance;
   action.info.qp_iterations = 0;
-  const auto N_a = p.N_all.rightCols(na);     // n_contact x n_a
+  const auto N_a = p.N_all.rightCols(na);  // n_contact x n_a
   const auto F_a = p.F.tail(na);
   const auto& R_a = action.R_a;
 

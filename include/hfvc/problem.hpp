@@ -17,23 +17,24 @@ namespace hfvc {
 /// generalized force the robot applies. Physics: N_all^T lambda + f + F = 0 (eq. 5), f_u = 0.
 /// All quantities SI (m, rad, N, Nm, s) in the frames the problem's author chose.
 struct Problem {
-  std::string name;    ///< free text
-  int n_u = 0;         ///< unactuated generalized velocities (objects), first in v
-  int n_a = 0;         ///< actuated generalized velocities (robot), last in v
-  int n_lambda = 0;    ///< holonomic constraint rows N v = 0 (eq. 3)
-  int n_sliding = 0;   ///< sliding-friction rows: force balance only, no velocity constraint
-  Eigen::MatrixXd N_all;  ///< (n_lambda + n_sliding) x n, J_Phi(q) Omega(q); first n_lambda rows are N
-  Eigen::MatrixXd G;      ///< n_G x n, goal G v = b_G (eq. 1)
-  Eigen::VectorXd b_G;    ///< n_G
-  Eigen::VectorXd F;      ///< n, external generalized force, e.g. gravity (eq. 5)
-  Eigen::MatrixXd A;      ///< m x (n_lambda + n_sliding + n), guards A [lambda; f] <= b_A (eq. 6)
-  Eigen::VectorXd b_A;    ///< m
-  Eigen::MatrixXd Aeq;    ///< m_eq x (n_lambda + n_sliding + n), Aeq [lambda; f] = beq
-  Eigen::VectorXd beq;    ///< m_eq
+  std::string name;   ///< free text
+  int n_u = 0;        ///< unactuated generalized velocities (objects), first in v
+  int n_a = 0;        ///< actuated generalized velocities (robot), last in v
+  int n_lambda = 0;   ///< holonomic constraint rows N v = 0 (eq. 3)
+  int n_sliding = 0;  ///< sliding-friction rows: force balance only, no velocity constraint
+  Eigen::MatrixXd
+      N_all;          ///< (n_lambda + n_sliding) x n, J_Phi(q) Omega(q); first n_lambda rows are N
+  Eigen::MatrixXd G;  ///< n_G x n, goal G v = b_G (eq. 1)
+  Eigen::VectorXd b_G;  ///< n_G
+  Eigen::VectorXd F;    ///< n, external generalized force, e.g. gravity (eq. 5)
+  Eigen::MatrixXd A;    ///< m x (n_lambda + n_sliding + n), guards A [lambda; f] <= b_A (eq. 6)
+  Eigen::VectorXd b_A;  ///< m
+  Eigen::MatrixXd Aeq;  ///< m_eq x (n_lambda + n_sliding + n), Aeq [lambda; f] = beq
+  Eigen::VectorXd beq;  ///< m_eq
 
-  int n() const noexcept { return n_u + n_a; }                ///< generalized velocities
+  int n() const noexcept { return n_u + n_a; }                     ///< generalized velocities
   int n_contact() const noexcept { return n_lambda + n_sliding; }  ///< rows of N_all
-  int n_force() const noexcept { return n_contact() + n(); }  ///< columns of A and Aeq
+  int n_force() const noexcept { return n_contact() + n(); }       ///< columns of A and Aeq
   int n_G() const noexcept { return static_cast<int>(G.rows()); }
   int m() const noexcept { return static_cast<int>(A.rows()); }
   int m_eq() const noexcept { return static_cast<int>(Aeq.rows()); }
@@ -80,8 +81,8 @@ struct Problem {
   }
   static void check_vector(const std::string& key, const Eigen::VectorXd& v, Eigen::Index size) {
     if (v.size() != size)
-      throw std::invalid_argument(key + ": expected " + std::to_string(size) +
-                                  " entries, got " + std::to_string(v.size()));
+      throw std::invalid_argument(key + ": expected " + std::to_string(size) + " entries, got " +
+                                  std::to_string(v.size()));
     check_finite(key, v);
   }
 };

@@ -20,7 +20,8 @@ namespace hfvc {
 /// @code
 ///   hfvc::Solver solver(problem);             // sizes the workspace, validates dimensions
 ///   hfvc::Action action = solver.make_action();
-///   if (solver.solve(problem, action) == hfvc::Status::kSolved) { use(action.R_a, action.eta_af); }
+///   if (solver.solve(problem, action) == hfvc::Status::kSolved) { use(action.R_a, action.eta_af);
+///   }
 /// @endcode
 class Solver {
  public:
@@ -50,7 +51,8 @@ class Solver {
   /// Algorithm 1 alone: n_av, n_af, R_a, w_av, v_star and cost. Real-time safe.
   Status solve_velocity(const Problem& problem, Action& action,
                         const Action* previous = nullptr) noexcept;
-  /// Algorithm 2 alone, on the R_a and n_af already in @p action: eta_af, lambda, f. Real-time safe.
+  /// Algorithm 2 alone, on the R_a and n_af already in @p action: eta_af, lambda, f. Real-time
+  /// safe.
   Status solve_force(const Problem& problem, Action& action) noexcept;
 
  private:

@@ -16,8 +16,7 @@ inline bool all_finite(const Problem& p) noexcept {
 inline Status Solver::solve_velocity(const Problem& problem, Action& action,
                                      const Action* previous) noexcept {
   Status s = Status::kInvalidProblem;
-  if (dims_.matches(problem) && detail::all_finite(problem) &&
-      action.v_star.size() == dims_.n())
+  if (dims_.matches(problem) && detail::all_finite(problem) && action.v_star.size() == dims_.n())
     s = velocity_.solve(problem, settings_, action, previous);
   action.info.status = s;
   return s;

@@ -19,16 +19,24 @@ enum class Status : int {
 /// The spec's lower-case name of a status ("solved", "infeasible_velocity", ...).
 constexpr const char* to_string(Status s) noexcept {
   switch (s) {
-    case Status::kSolved: return "solved";
-    case Status::kInfeasibleVelocity: return "infeasible_velocity";
-    case Status::kInfeasibleForce: return "infeasible_force";
-    case Status::kInvalidProblem: return "invalid_problem";
-    case Status::kNumericalFailure: return "numerical_failure";
-    case Status::kNotRun: return "not_run";
+    case Status::kSolved:
+      return "solved";
+    case Status::kInfeasibleVelocity:
+      return "infeasible_velocity";
+    case Status::kInfeasibleForce:
+      return "infeasible_force";
+    case Status::kInvalidProblem:
+      return "invalid_problem";
+    case Status::kNumericalFailure:
+      return "numerical_failure";
+    case Status::kNotRun:
+      return "not_run";
   }
   return "unknown";
 }
 
-inline std::ostream& operator<<(std::ostream& os, Status s) { return os << to_string(s); }
+inline std::ostream& operator<<(std::ostream& os, Status s) {
+  return os << to_string(s);
+}
 
 }  // namespace hfvc

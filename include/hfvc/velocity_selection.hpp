@@ -75,21 +75,21 @@ class VelocitySelection {
   Dimensions dims_;
   Index n_c_ = 0, n_av_ = 0, n_null_ = 0;  // sizes of the current solve
   double rank_tol_ = 0;
-  Eigen::MatrixXd NGt_;      // N^T with unit columns, n x n_lambda
-  Eigen::MatrixXd GUt_;      // (G U)^T with G's rows scaled to unit length, n_null x n_G
-  Eigen::VectorXd rhs_;      // b_G scaled like G's rows
+  Eigen::MatrixXd NGt_;  // N^T with unit columns, n x n_lambda
+  Eigen::MatrixXd GUt_;  // (G U)^T with G's rows scaled to unit length, n_null x n_G
+  Eigen::VectorXd rhs_;  // b_G scaled like G's rows
   detail::PivotedQR qr_N_, qr_GU_, qr_Za_, qr_small_;
-  Eigen::MatrixXd U_;        // null(N), n x n_null
-  Eigen::MatrixXd Z_;        // null([N; G]), n x n_z
-  Eigen::MatrixXd B_c_;      // actuated part of B_c, n_a x n_c
-  Eigen::MatrixXd M_;        // U_a^T B_c, n_null x n_c
-  Eigen::MatrixXd MK_;       // M K, n_null x n_av
+  Eigen::MatrixXd U_;                          // null(N), n x n_null
+  Eigen::MatrixXd Z_;                          // null([N; G]), n x n_z
+  Eigen::MatrixXd B_c_;                        // actuated part of B_c, n_a x n_c
+  Eigen::MatrixXd M_;                          // U_a^T B_c, n_null x n_c
+  Eigen::MatrixXd MK_;                         // M K, n_null x n_av
   Eigen::MatrixXd K_, trial_, grad_, prev_K_;  // n_a x n_a buffers (n_c x n_av used)
-  Eigen::VectorXd y_;        // n
-  Eigen::VectorXd sample_;   // one raw draw, n_c x n_av contiguous
-  Eigen::VectorXd sigma_;    // singular values of M (n_av)
-  Eigen::MatrixXd C_a_;      // n_a x n_av, velocity directions as columns
-  Eigen::MatrixXd R_f_;      // n_a x n_af, force directions as columns
+  Eigen::VectorXd y_;                          // n
+  Eigen::VectorXd sample_;                     // one raw draw, n_c x n_av contiguous
+  Eigen::VectorXd sigma_;                      // singular values of M (n_av)
+  Eigen::MatrixXd C_a_;                        // n_a x n_av, velocity directions as columns
+  Eigen::MatrixXd R_f_;                        // n_a x n_af, force directions as columns
   std::array<Candidate, kMaxCandidates + 1> candidates_;
   int num_candidates_ = 0;
   std::array<int, kMaxActuated> match_{};

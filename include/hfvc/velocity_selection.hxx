@@ -152,7 +152,8 @@ inline void VelocitySelection::keep(const Eigen::MatrixXd& K, double cost, int c
   int pos = num_candidates_ < capacity ? num_candidates_++ : num_candidates_ - 1;
   while (pos > 0 && candidates_[pos - 1].cost > cost) {
     candidates_[pos].cost = candidates_[pos - 1].cost;
-    candidates_[pos].K.topLeftCorner(n_c_, n_av_) = candidates_[pos - 1].K.topLeftCorner(n_c_, n_av_);
+    candidates_[pos].K.topLeftCorner(n_c_, n_av_) =
+        candidates_[pos - 1].K.topLeftCorner(n_c_, n_av_);
     --pos;
   }
   candidates_[pos].cost = cost;
@@ -220,8 +221,8 @@ inline void VelocitySelection::draw_samples(std::uint64_t seed, int samples,
   // The common shapes (n_c <= 6, n_av <= 3) get unrolled kernels.
   const Index shape = nc <= 6 && nav <= 3 ? nc * 4 + nav : 0;
   switch (shape) {
-#define HFVC_SAMPLE_CASE(NC, NAV)                                                      \
-  case NC * 4 + NAV:                                                                   \
+#define HFVC_SAMPLE_CASE(NC, NAV)                                                         \
+  case NC * 4 + NAV:                                                                      \
     detail::SampleKernel<NC, NAV>::run(random_, sigma, k, nc, nav, samples, keep_sample); \
     break;
     HFVC_SAMPLE_CASE(1, 1)
@@ -274,8 +275,8 @@ inline Status VelocitySelection::solve(const Problem& p, const Settings& setting
     const double norm = p.G.row(i).norm();
     // A zero row keeps its goal value, so that 0 = b_G(i) != 0 shows as inconsistent.
     const double s = norm > rank_tol_ * g_max ? 1.0 / norm : 0.0;
-    GUt.col(i).noalias() = U_.topLeftCorner(n, n_null_).transpose().lazyProduct(
-        p.G.row(i).transpose());
+    GUt.col(i).noalias() =
+        U_.topLeftCorner(n, n_null_).transpose().lazyProduct(p.G.row(i).transpose());
     GUt.col(i) *= s;
     rhs_(i) = s > 0 ? p.b_G(i) * s : p.b_G(i);
     rhs_max = std::max(rhs_max, std::abs(rhs_(i)));
@@ -335,8 +336,8 @@ inline Status VelocitySelection::solve(const Problem& p, const Settings& setting
   action.info.samples = samples;
 
   // The previous directions, projected into B_c, as one more candidate.
-  const bool continuity = previous && previous->n_av == n_av_ && previous->R_a.rows() == na &&
-                          previous->n_a() == na;
+  const bool continuity =
+      previous && previous->n_av == n_av_ && previous->R_a.rows() == na && previous->n_a() == na;
   if (continuity) {
     for (Index i = 0; i < n_av_; ++i) {
       prev_K_.col(i).head(n_c_).noalias() = B_c_.topLeftCorner(na, n_c_).transpose() *
@@ -345,7 +346,8 @@ inline Status VelocitySelection::solve(const Problem& p, const Settings& setting
       if (norm > 0) prev_K_.col(i).head(n_c_) /= norm;
     }
     if (refined) {
-      candidates_[num_candidates_].K.topLeftCorner(n_c_, n_av_) = prev_K_.topLeftCorner(n_c_, n_av_);
+      candidates_[num_candidates_].K.topLeftCorner(n_c_, n_av_) =
+          prev_K_.topLeftCorner(n_c_, n_av_);
       candidates_[num_candidates_].cost = sample_cost(prev_K_);
       ++num_candidates_;
     }
@@ -362,8 +364,9 @@ inline Status VelocitySelection::solve(const Problem& p, const Settings& setting
       best = c;
   if (best < 0) return Status::kNumericalFailure;
   if (continuity) {
-    const double limit = candidates_[best].cost +
-                         settings.continuity_cost_tolerance * std::max(1.0, std::abs(candidates_[best].cost));
+    const double limit =
+        candidates_[best].cost +
+        settings.continuity_cost_tolerance * std::max(1.0, std::abs(candidates_[best].cost));
     double best_similarity = similarity(candidates_[best].K);
     for (int c = 0; c < num_candidates_; ++c) {
       if (c == best || candidates_[c].cost > limit || !valid(candidates_[c].K)) continue;
@@ -377,7 +380,8 @@ inline Status VelocitySelection::solve(const Problem& p, const Settings& setting
     similarity(candidates_[best].K);
     for (Index j = 0; j < n_av_; ++j) {
       trial_.col(j).head(n_c_) = candidates_[best].K.col(match_[j]).head(n_c_);
-      if (trial_.col(j).head(n_c_).dot(prev_K_.col(j).head(n_c_)) < 0) trial_.col(j).head(n_c_) *= -1.0;
+      if (trial_.col(j).head(n_c_).dot(prev_K_.col(j).head(n_c_)) < 0)
+        trial_.col(j).head(n_c_) *= -1.0;
     }
     candidates_[best].K.topLeftCorner(n_c_, n_av_) = trial_.topLeftCorner(n_c_, n_av_);
   }

@@ -11,7 +11,9 @@ struct RandomQp {
   Eigen::VectorXd d, a;
 };
 
-double uniform(std::mt19937_64& rng) { return static_cast<double>(rng() % 2000001) / 1e6 - 1.0; }
+double uniform(std::mt19937_64& rng) {
+  return static_cast<double>(rng() % 2000001) / 1e6 - 1.0;
+}
 
 RandomQp feasible_qp(std::mt19937_64& rng, int n, int m) {
   RandomQp q{Eigen::MatrixXd(m, n), Eigen::VectorXd(m), Eigen::VectorXd(n)};

@@ -13,15 +13,19 @@
 namespace {
 std::atomic<long> g_allocations{0};
 int* volatile g_escape = nullptr;  // keeps the compiler from eliding the probe allocation
-}
+}  // namespace
 
 void* operator new(std::size_t size) {
   ++g_allocations;
   if (void* p = std::malloc(size)) return p;
   throw std::bad_alloc();
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
 
 namespace {
 

@@ -30,8 +30,10 @@ TEST(PivotedQR, RankNullSpaceAndComplementMatchTheSvd) {
     // Q's trailing columns are orthonormal and orthogonal to range(a).
     Eigen::MatrixXd complement(rows, rows - rank);
     qr.q_columns(rank, complement);
-    EXPECT_LT((complement.transpose() * complement -
-               Eigen::MatrixXd::Identity(rows - rank, rows - rank)).norm(), 1e-12);
+    EXPECT_LT(
+        (complement.transpose() * complement - Eigen::MatrixXd::Identity(rows - rank, rows - rank))
+            .norm(),
+        1e-12);
     EXPECT_LT((complement.transpose() * a).norm(), 1e-10);
     // Minimum-norm solution of a^T x = b for b in range(a^T), via A^T P = Q R.
     if (rank > 0) {

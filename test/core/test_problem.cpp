@@ -32,7 +32,9 @@ std::string error_of(const hfvc::Problem& p) {
   return "";
 }
 
-TEST(Problem, ValidProblemPasses) { EXPECT_EQ(error_of(small_problem()), ""); }
+TEST(Problem, ValidProblemPasses) {
+  EXPECT_EQ(error_of(small_problem()), "");
+}
 
 TEST(Problem, WrongShapeNamesTheField) {
   auto p = small_problem();

@@ -12,7 +12,8 @@ namespace hfvc::detail {
 
 /// polar(A) = A (A^T A)^(-1/2): the matrix with orthonormal columns nearest to A, which also
 /// maximizes <A, K> over all K with orthonormal columns. The k x k eigenproblem is solved by
-/// cyclic Jacobi rotations (jacobi_eigen). Sized once for at most max_k columns; compute() is real-time safe.
+/// cyclic Jacobi rotations (jacobi_eigen). Sized once for at most max_k columns; compute() is
+/// real-time safe.
 class PolarFactor {
  public:
   using Index = Eigen::Index;

@@ -43,9 +43,7 @@ class Random {
   }
 
   /// Uniform on [-1, 1).
-  double symmetric() noexcept {
-    return static_cast<double>(next() >> 11) * 0x1.0p-52 - 1.0;
-  }
+  double symmetric() noexcept { return static_cast<double>(next() >> 11) * 0x1.0p-52 - 1.0; }
 
  private:
   std::uint64_t s_[4];
