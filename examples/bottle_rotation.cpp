@@ -24,24 +24,10 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  const double kDeg = std::acos(-1.0) / 180.0;
-  const hfvc::model::Sweep& sweep = hfvc::model::kBottleRotationSweep;
   std::printf("bottle rotation, the hand %s the top face\n",
               setup.pressing ? "pressing on" : "pulling");
   hfvc::examples::print_header("tilt[deg]");
-  hfvc::Solver solver(hfvc::model::build_problem(hfvc::model::bottle_rotation_scene(setup, 0.0)));
-  hfvc::Action action = solver.make_action(), previous = action;
-  int solved = 0, failed = 0;
-  for (int k = 0; k < sweep.steps(); ++k) {
-    const hfvc::model::SceneModel model(
-        hfvc::model::bottle_rotation_scene(setup, sweep.at(k) * kDeg));
-    solver.solve(model.problem(), action, k > 0 ? &previous : nullptr);
-    hfvc::examples::print_row(sweep.at(k), model, action);
-    solved += action.solved();
-    failed += hfvc::examples::failed(action);
-    previous = action;
-  }
-  std::printf("%d of %d steps solved; %d solves failed other than as infeasible\n", solved,
-              sweep.steps(), failed);
-  return failed > 0 ? 1 : 0;
+  return hfvc::examples::run_sweep(hfvc::model::kBottleRotationSweep, [&](double tilt) {
+    return hfvc::model::bottle_rotation_scene(setup, tilt);
+  });
 }

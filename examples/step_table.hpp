@@ -12,6 +12,8 @@
 
 #include "hfvc/action.hpp"
 #include "hfvc/model/scene_model.hpp"
+#include "hfvc/model/sweep.hpp"
+#include "hfvc/solver.hpp"
 
 namespace hfvc::examples {
 
@@ -79,6 +81,28 @@ inline int failed(const Action& action) {
                  action.info.status == Status::kInfeasibleVelocity
              ? 0
              : 1;
+}
+
+/// Solves every step of @p sweep with continuity (the previous action), prints one row per step
+/// and a summary line, and returns the exit status: 1 when a solve failed other than as infeasible.
+/// @param scene_at the scene at a step, from its angle [rad]
+template <typename SceneAt>
+int run_sweep(const model::Sweep& sweep, SceneAt&& scene_at) {
+  const double kDeg = std::acos(-1.0) / 180.0;
+  Solver solver(model::build_problem(scene_at(sweep.at(0) * kDeg)));
+  Action action = solver.make_action(), previous = action;
+  int solved = 0, failures = 0;
+  for (int k = 0; k < sweep.steps(); ++k) {
+    const model::SceneModel model(scene_at(sweep.at(k) * kDeg));
+    solver.solve(model.problem(), action, k > 0 ? &previous : nullptr);
+    print_row(sweep.at(k), model, action);
+    solved += action.solved();
+    failures += failed(action);
+    previous = action;
+  }
+  std::printf("%d of %d steps solved; %d solves failed other than as infeasible\n", solved,
+              sweep.steps(), failures);
+  return failures > 0 ? 1 : 0;
 }
 
 }  // namespace hfvc::examples
