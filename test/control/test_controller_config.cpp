@@ -36,6 +36,15 @@ TEST(ControllerConfig, ExampleFileHoldsTheDefaults) {  // and the authors' tool
   EXPECT_NEAR(file.sensor.tool.S_T_tool.translation().z(), 0.0927, 1e-12);
 }
 
+TEST(ControllerConfig, MissingSectionsKeepTheirDefaults) {
+  const hc::ControllerConfig defaults = hc::parse_controller_config("", "empty.yaml");
+  for (const char* text : {"limits:\n", "robot: {egm_port: 7000}\n", "sensor: {type: none}\n"}) {
+    hc::ControllerConfig c;
+    ASSERT_NO_THROW(c = hc::parse_controller_config(text, "partial.yaml")) << text;
+    EXPECT_EQ(c.sensor.tool.S_T_tool.matrix(), defaults.sensor.tool.S_T_tool.matrix()) << text;
+  }
+}
+
 TEST(ControllerConfig, OverridesAndErrors) {
   const hc::ControllerConfig c = hc::parse_controller_config(
       "robot: {address: 127.0.0.1, egm_port: 0}\nsensor: {type: rdt, port: 5000}\n"
