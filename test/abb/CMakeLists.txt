@@ -2,6 +2,6 @@
 if(TARGET hfvc_abb AND TARGET hfvc_sim_abb)
   hfvc_add_gtest(test_abb
     SOURCES test_egm_codec.cpp test_egm_server.cpp test_rws_client.cpp test_egm_emulator.cpp
-      alloc_counter.cpp
+      ${PROJECT_SOURCE_DIR}/test/utils/alloc_counter.cpp
     LIBS hfvc::abb hfvc::sim_abb hfvc_egm_proto)
 endif()

@@ -6,7 +6,7 @@
 #include <limits>
 #include <vector>
 
-#include "alloc_counter.hpp"
+#include "utils/alloc_counter.hpp"
 #include "egm_wire.hpp"
 #include "hfvc/abb/egm_codec.hpp"
 

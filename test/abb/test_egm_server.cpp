@@ -4,7 +4,7 @@
 #include <chrono>
 #include <thread>
 
-#include "alloc_counter.hpp"
+#include "utils/alloc_counter.hpp"
 #include "egm_wire.hpp"
 #include "hfvc/abb/egm_server.hpp"
 

@@ -17,7 +17,8 @@ if(TARGET hfvc_cli)
 endif()
 
 # Replaces the global operator new to count allocations: its own binary.
-hfvc_add_gtest(test_ati_no_alloc SOURCES test_no_alloc.cpp LIBS hfvc::ati hfvc::sim_ati)
+hfvc_add_gtest(test_ati_no_alloc SOURCES test_no_alloc.cpp ${PROJECT_SOURCE_DIR}/test/utils/alloc_counter.cpp
+  LIBS hfvc::ati hfvc::sim_ati)
 
 # The lock-free sample buffer and the ForceSensor hand-over under ThreadSanitizer.
 hfvc_add_gtest(test_ati_tsan

@@ -2,10 +2,7 @@
 // new in this binary is counted.
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <chrono>
-#include <cstdlib>
-#include <new>
 #include <thread>
 
 #include "hfvc/ati/netcanoem_sensor.hpp"
@@ -13,23 +10,7 @@
 #include "hfvc/ati/udp_can_transport.hpp"
 #include "hfvc/sim/ati/netcanoem_responder.hpp"
 #include "hfvc/sim/ati/rdt_server.hpp"
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<std::uint64_t> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
+#include "utils/alloc_counter.hpp"
 
 namespace hfvc::ati {
 namespace {
@@ -39,27 +20,23 @@ namespace emu = hfvc::sim::ati;
 /// Counts allocations in every thread while @p sensor streams and the test reads it.
 std::uint64_t allocations_while_reading(ForceSensor& sensor) {
   WrenchSample s;
-  g_allocations.store(0);
-  g_counting.store(true);
+  hfvc::test::CountAllocations counter;
   const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(300);
   std::uint64_t reads = 0;
   while (std::chrono::steady_clock::now() < end) {
     sensor.read_latest(s);
     ++reads;
   }
-  g_counting.store(false);
+  const std::uint64_t allocations = counter.count();
   EXPECT_GT(reads, 1000u);
   EXPECT_GT(s.sequence, 0u);
-  return g_allocations.load();
+  return allocations;
 }
 
 TEST(NoAllocation, CounterSeesAllocations) {
-  g_allocations.store(0);
-  g_counting.store(true);
-  auto* p = new int(3);
-  g_counting.store(false);
-  delete p;
-  EXPECT_EQ(g_allocations.load(), 1u);
+  hfvc::test::CountAllocations counter;
+  hfvc::test::allocate_for_check();
+  EXPECT_EQ(counter.count(), 1u);
 }
 
 TEST(NoAllocation, RdtReadAndReceiveLoop) {

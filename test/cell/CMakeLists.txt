@@ -3,6 +3,7 @@ if(TARGET hfvc::robot)
   find_package(urdfdom REQUIRED)
   hfvc_add_gtest(test_robot
     SOURCES test_robot_model.cpp test_irb120_kinematics.cpp
+      ${PROJECT_SOURCE_DIR}/test/utils/alloc_counter.cpp
     LIBS hfvc::robot urdfdom::urdfdom_model)
 endif()
 if(TARGET hfvc_sim_cell)

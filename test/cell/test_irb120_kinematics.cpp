@@ -1,33 +1,14 @@
 // Forward and inverse kinematics of the IRB120 from its URDF.
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
-#include <new>
 #include <random>
 #include <stdexcept>
 #include <string>
 
 #include "hfvc/robot/irb120_kinematics.hpp"
 #include "hfvc/robot/joint_limits.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-// Counts every heap allocation of this test binary (the queries below must make none).
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
+#include "utils/alloc_counter.hpp"
 
 namespace {
 
@@ -182,11 +163,11 @@ TEST_F(Irb120KinematicsTest, QueriesDoNotAllocate) {
   JointVector q;
   q << 0.3, 0.4, -0.5, 0.6, 0.7, 0.8;
   JointVector q_ik;
-  const long before = g_allocations.load();
+  hfvc::test::CountAllocations counter;
   const Eigen::Isometry3d T = finger_.forward(q);
   const IkStatus status = finger_.inverse(T, q, q_ik);
   const auto check = hfvc::robot::check_position_limits(finger_.model(), q_ik);
-  EXPECT_EQ(g_allocations.load(), before);
+  EXPECT_EQ(counter.count(), 0u);
   EXPECT_EQ(status, IkStatus::kOk);
   EXPECT_TRUE(check.ok());
 }

@@ -7,7 +7,8 @@ hfvc_add_gtest(test_control
   LIBS hfvc::control nlohmann_json::nlohmann_json)
 
 # Replaces the global operator new: its own binary.
-hfvc_add_gtest(test_control_no_alloc SOURCES test_no_alloc.cpp LIBS hfvc::control)
+hfvc_add_gtest(test_control_no_alloc SOURCES test_no_alloc.cpp ${PROJECT_SOURCE_DIR}/test/utils/alloc_counter.cpp
+  LIBS hfvc::control)
 
 # The lock-free hand-offs again, compiled with ThreadSanitizer (header-only: no library to rebuild).
 hfvc_add_gtest(test_control_tsan SOURCES test_buffers.cpp)

@@ -1,36 +1,16 @@
 // No allocation in update() nor in one full control step (global operator new counted).
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include "hfvc/control/actuation_map.hpp"
 #include "hfvc/control/control_loop.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
+#include "utils/alloc_counter.hpp"
 
 namespace hc = hfvc::control;
 
 TEST(NoAlloc, CounterWorks) {
-  const long before = g_allocations.load();
-  void* p = ::operator new(16);  // a direct call: not elidable like a new-expression
-  ::operator delete(p);
-  EXPECT_EQ(g_allocations.load() - before, 1);
+  hfvc::test::CountAllocations counter;
+  hfvc::test::allocate_for_check();
+  EXPECT_EQ(counter.count(), 1u);
 }
 
 TEST(NoAlloc, UpdateAndSetpointChanges) {
@@ -45,12 +25,12 @@ TEST(NoAlloc, UpdateAndSetpointChanges) {
   b.n_af = 1;
   b.T_v_set << 0.01, 0, 0, 0, 0, 0.02;
   const hc::Vector6d w = hc::Vector6d::Constant(0.1);
-  const long before = g_allocations.load();
+  hfvc::test::CountAllocations counter;
   for (int k = 0; k < 200; ++k) {
     if (k % 50 == 0) law.set_setpoint(k % 100 ? b : a);
     law.update(pose, w, pose);
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(counter.count(), 0u);
 }
 
 TEST(NoAlloc, FullControlStepAndConversion) {
@@ -69,7 +49,7 @@ TEST(NoAlloc, FullControlStepAndConversion) {
   action.info.status = hfvc::Status::kSolved;
   hc::ActuationMap map = hc::ActuationMap::world_linear(Eigen::Matrix3d::Identity());
   hc::HybridSetpoint sp;
-  const long before = g_allocations.load();
+  hfvc::test::CountAllocations counter;
   for (int k = 0; k < 500; ++k) {
     robot.tm_ms += 4;
     ++wrench.sequence;
@@ -81,6 +61,6 @@ TEST(NoAlloc, FullControlStepAndConversion) {
     }
     robot.W_T_tool = loop.step(robot, wrench, next).W_T_cmd;
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(counter.count(), 0u);
   EXPECT_FALSE(loop.stopped());
 }

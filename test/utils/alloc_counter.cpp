@@ -1,5 +1,6 @@
-// Replaces the global operator new of the test binary to count allocations (alloc_counter.hpp).
-#include "alloc_counter.hpp"
+// Replaces the global operator new of a test binary to count allocations (alloc_counter.hpp).
+// Add this file to the SOURCES of exactly one test binary that needs the counter.
+#include "utils/alloc_counter.hpp"
 
 #include <cstdlib>
 #include <new>
