@@ -358,18 +358,20 @@ inline Status VelocitySelection::solve(const Problem& p, const Settings& setting
     for (int c = 0; c < num_candidates_; ++c)
       action.info.refine_iterations += refine(candidates_[c].K, candidates_[c].cost, settings);
 
+  // A candidate that misses rank([N; C]) = rank([N; G]) is never chosen: its cost becomes +inf.
   int best = -1;
-  for (int c = 0; c < num_candidates_; ++c)
-    if (valid(candidates_[c].K) && (best < 0 || candidates_[c].cost < candidates_[best].cost))
-      best = c;
-  if (best < 0) return Status::kNumericalFailure;
+  for (int c = 0; c < num_candidates_; ++c) {
+    if (!valid(candidates_[c].K)) candidates_[c].cost = std::numeric_limits<double>::infinity();
+    if (best < 0 || candidates_[c].cost < candidates_[best].cost) best = c;
+  }
+  if (best < 0 || !std::isfinite(candidates_[best].cost)) return Status::kNumericalFailure;
   if (continuity) {
     const double limit =
         candidates_[best].cost +
         settings.continuity_cost_tolerance * std::max(1.0, std::abs(candidates_[best].cost));
     double best_similarity = similarity(candidates_[best].K);
     for (int c = 0; c < num_candidates_; ++c) {
-      if (c == best || candidates_[c].cost > limit || !valid(candidates_[c].K)) continue;
+      if (c == best || candidates_[c].cost > limit) continue;
       const double sim = similarity(candidates_[c].K);
       if (sim > best_similarity) {
         best_similarity = sim;
