@@ -37,10 +37,15 @@ task:
   pivot_y_m: 0.0
   pivot_z_m: 0.002         # table top plus 2 mm of cloth
   finger_radius_m: 0.005
-  min_normal_force_n: 8    # least finger normal force the plan keeps at 0 deg, falling
+  min_normal_force_n: 10   # least finger normal force the plan keeps at 0 deg, falling
   final_normal_force_n: 1.5 # linearly to this at 45 deg (then the block's weight tips it on)
   rate_rad_s: 0.4          # planned tilting speed
+  start_ramp_s: 0.5        # hybrid, force: the speed ramps up from 0 over this long after the touch
   target_tilt_deg: 88      # the task finishes here (by the estimate from the hand position)
   approach_speed_m_s: 0.01 # start above the hand point; move down until the finger touches
   contact_force_n: 2
   press_m: 0.002           # velocity strategy: arc radius this much inside the top face
+  slide_start_deg: 55      # hybrid: from this tilt the finger slides toward the face's far edge
+  slide_speed_m_s: 0.05    # ... at this speed
+  slide_to_edge: 0.75      # ... until it is this many edge lengths from the pivot edge
+  slide_normal_force_n: 0.3 # least finger normal force the sliding plan keeps

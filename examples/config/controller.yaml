@@ -59,6 +59,7 @@ realtime:
   lock_memory: true
   late_budget_us: 1000        # a cycle slower than this counts as late
   receive_timeout_ms: 200     # no datagram for this long while running: controlled stop
+  wrench_wait_us: 0           # lock step on a simulated clock only: wait this long for a new wrench
 run:
   task: hold
   log: ""                     # CSV file, one line per cycle; "" = none

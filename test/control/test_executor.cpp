@@ -4,7 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cctype>
+#include <fstream>
 #include <memory>
+#include <sstream>
 #include <thread>
 
 #include "hfvc/control/session.hpp"
@@ -128,7 +131,7 @@ struct Rig {
   /// Runs `task` on a lock-step emulator; `during` runs on its own thread meanwhile.
   hc::SessionResult run(hc::Task& task,
                         const std::function<void(hc::Executor&, sim::EgmEmulator&)>& during = {}) {
-    sim::EgmEmulator emulator(egm, plant);
+    sim::EgmEmulator emulator(egm, custom_plant ? custom_plant : plant);
     hc::Executor executor(settings, *server, wrench.get(), task);
     emulator.start_session();
     emulator.start();
@@ -139,7 +142,7 @@ struct Rig {
     session.first_datagram_timeout = std::chrono::milliseconds(3000);
     session.poll_period = std::chrono::milliseconds(2);
     hc::SessionResult r = hc::run_session(
-        executor, nullptr, interrupted, nullptr, [](const std::string&) {}, session);
+        executor, nullptr, interrupted, log, [](const std::string&) {}, session);
     helper.join();
     final_feedback = emulator.status().feedback;
     emulator.stop();
@@ -155,6 +158,8 @@ struct Rig {
   hfvc::ati::ToolCompensation compensation;
   std::unique_ptr<hfvc::abb::EgmServer> server;
   std::shared_ptr<WallPlant> plant;
+  std::shared_ptr<sim::Plant> custom_plant;  ///< run() drives this one instead when set
+  hc::CsvLog* log = nullptr;                 ///< run() writes the session's log here when set
   std::unique_ptr<hc::SensorWrenchSource> wrench;
   sim::EgmEmulatorSettings egm;
   hc::ExecutorSettings settings;
@@ -326,3 +331,85 @@ TEST(Executor, RobotNotInAutoOrRefusedCredentialsCannotStart) {
     EXPECT_NE(r.message.find(refuse ? "credential" : "AUTO"), std::string::npos) << r.message;
   }
 }
+
+namespace {
+
+/// The emulator's robot with a sensor whose sample of each robot cycle arrives 1 ms (wall time)
+/// after that cycle's EgmRobot: a sensor thread the OS let wait. Sample k reports f_x = k mod 20.
+class LateSensorPlant final : public sim::Plant {
+ public:
+  explicit LateSensorPlant(FakeSensor& sensor) : sensor_(sensor) {
+    thread_ = std::thread([this] {
+      std::uint64_t sent = 0;
+      while (!done_.load()) {
+        if (steps_.load() > sent) {
+          std::this_thread::sleep_for(std::chrono::milliseconds(1));
+          hc::Vector6d S_w = hc::Vector6d::Zero();
+          S_w.x() = static_cast<double>(++sent % 20);  // under the wrench limit
+          sensor_.push(S_w, 0);
+        } else {
+          std::this_thread::sleep_for(std::chrono::microseconds(50));
+        }
+      }
+    });
+  }
+  ~LateSensorPlant() override {
+    done_.store(true);
+    thread_.join();
+  }
+  void step(double dt_s, const sim::Reference& reference) override {
+    inner_.step(dt_s, reference);
+    steps_.fetch_add(1);
+  }
+  sim::PlantFeedback feedback() const override { return inner_.feedback(); }
+
+ private:
+  sim::FirstOrderPlant inner_;
+  FakeSensor& sensor_;
+  std::atomic<std::uint64_t> steps_{0};
+  std::atomic<bool> done_{false};
+  std::thread thread_;
+};
+
+/// Runs 300 lock-stepped cycles of `hold` against the late sensor with @p wait and returns how
+/// many cycles used the same sample as the cycle before (read back from the CSV log).
+int repeated_samples(std::chrono::microseconds wait) {
+  Rig rig(true);
+  rig.custom_plant = std::make_shared<LateSensorPlant>(rig.sensor);
+  rig.settings.max_cycles = 300;
+  rig.settings.loop.limits.max_wrench_age = 1000;  // the watchdog is not what is tested here
+  rig.settings.wrench_wait = wait;
+  const std::string path = ::testing::TempDir() + "late_sensor.csv";
+  {
+    hc::CsvLog log(path);
+    rig.log = &log;
+    hc::HoldTask hold;
+    const hc::SessionResult r = rig.run(hold);
+    EXPECT_EQ(r.exit_code, 0) << r.message;
+  }
+  std::ifstream in(path);
+  std::string line;
+  int repeats = 0, cycles = 0;
+  double previous = -1;
+  while (std::getline(in, line)) {
+    if (line.empty() || !std::isdigit(static_cast<unsigned char>(line[0]))) continue;  // header
+    std::stringstream fields(line);
+    std::string field;
+    for (int i = 0; i <= 17 && std::getline(fields, field, ','); ++i) {
+    }
+    const double f_x = std::stod(field);  // T_w_ext[0]: the sample's number mod 20
+    if (cycles++ > 0 && f_x == previous) ++repeats;
+    previous = f_x;
+  }
+  EXPECT_GE(cycles, 300);
+  return repeats;
+}
+
+// A cycle waits for the sample of its own interval when told to; without the wait a lock-stepped
+// robot that runs faster than the sensor thread reuses old samples.
+TEST(Executor, WrenchWaitGivesEachLockSteppedCycleItsOwnSample) {
+  EXPECT_LE(repeated_samples(std::chrono::milliseconds(20)), 3);
+  EXPECT_GE(repeated_samples(std::chrono::microseconds(0)), 100);
+}
+
+}  // namespace

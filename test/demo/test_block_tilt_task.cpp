@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
 #include "hfvc/control/actuation_map.hpp"
 #include "hfvc/control/controller_config.hpp"
@@ -66,6 +67,22 @@ TEST(BlockTiltTask, EstimatesTheTiltFromTheFingerOnTheArc) {
   }
 }
 
+TEST(BlockTiltTask, EstimatesTheTiltOfASlidingFingerFromTheFacePlane) {
+  const BlockTiltSettings s;
+  const double O_h = s.edge_m + s.finger_radius_m;
+  for (double deg : {50.0, 60.0, 75.0, 90.0}) {
+    for (double d : {0.0, 0.2 * s.edge_m, 0.7 * s.edge_m}) {
+      const double tilt = deg * kPi / 180;
+      const Eigen::Vector3d W_p =
+          s.W_p_pivot + Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitY()) *
+                            Eigen::Vector3d(-d, 0, O_h);  // d behind the edge, on the face
+      // (d from |r|^2 - h^2 loses half the digits near d = 0: some 1e-8 rad there)
+      EXPECT_NEAR(hfvc::examples::estimate_tilt_on_face(s.W_p_pivot, O_h, W_p), tilt, 1e-7)
+          << deg << " deg, d " << d;
+    }
+  }
+}
+
 TEST(BlockTiltTask, ApproachesDownThenSolvesOnTheWorldLinearMap) {
   const BlockTiltSettings s;
   BlockTiltTask task(s);
@@ -85,17 +102,27 @@ TEST(BlockTiltTask, ApproachesDownThenSolvesOnTheWorldLinearMap) {
   const Eigen::Vector3d up(0, 0, 4);
   ASSERT_EQ(task.plan(input_at(finger_at(s, 0), up, 0.5), problem, map, sp), TaskOutcome::kSolve);
   EXPECT_EQ(map.n_a(), 3);
-  hfvc::Solver solver(problem);
-  hfvc::Action action = solver.make_action(), previous = action;
+  // As the executor does: a new solver (and no previous action) when the dimensions change, at
+  // slide_start_deg, where the finger's contact turns from sticking to sliding.
+  auto solver = std::make_unique<hfvc::Solver>(problem);
+  hfvc::Action action = solver->make_action(), previous = action;
   int solved = 0, steps = 0;
+  bool have_previous = false;
   for (double deg = 0; deg < s.target_tilt_deg - 1; deg += 2, ++steps) {
     const TaskInput in = input_at(finger_at(s, deg * kPi / 180), up, 1 + deg / 45);
     ASSERT_EQ(task.plan(in, problem, map, sp), TaskOutcome::kSolve) << deg << " deg";
-    const bool ok =
-        solver.solve(problem, action, steps > 0 ? &previous : nullptr) == hfvc::Status::kSolved;
+    EXPECT_EQ(problem.n_sliding, deg >= s.slide_start_deg ? 1 : 0) << deg << " deg";
+    if (!solver->dimensions().matches(problem)) {
+      solver = std::make_unique<hfvc::Solver>(problem);
+      action = solver->make_action();
+      have_previous = false;
+    }
+    const bool ok = solver->solve(problem, action, have_previous ? &previous : nullptr) ==
+                    hfvc::Status::kSolved;
     if (ok) {
       ++solved;
       previous = action;
+      have_previous = true;
       EXPECT_EQ(hfvc::control::setpoint_from_action(action, map, sp),
                 hfvc::control::ControlStatus::kOk)
           << deg << " deg";

@@ -11,6 +11,7 @@
 #include "hfvc/model/flip_against_corner.hpp"
 #include "hfvc/model/scene_model.hpp"
 #include "hfvc/solver.hpp"
+#include "utils/guarantees.hpp"
 
 namespace hfvc::model {
 namespace {
@@ -69,6 +70,37 @@ TEST(BlockTiltingExample, ASmallerHandForceBoundSolvesTheWholeTilt) {
       EXPECT_EQ(action.n_av, 1);
       previous = action;
     }
+  }
+}
+
+TEST(BlockTiltingExample, ASlidingHandFollowsTheFaceTowardItsFarEdge) {
+  // The demo's lowering phase: past the balance point the hand slides over the top face away
+  // from the pivot while the block turns on. Both of the hand's x-z axes are velocity-controlled:
+  // the block's rotation and the slide fix them; y is force-controlled at zero.
+  BlockTiltingSetup setup;
+  setup.hand_mass = 0;
+  setup.gravity_at_com = true;
+  setup.rate = 0.4;
+  setup.min_hand_normal_force = 0.3;
+  setup.hand_sliding_speed = 0.05;
+  setup.hand_point_over_edge = Eigen::Vector3d(-0.3, 0, 1.07);
+  for (int deg = 60; deg <= 90; deg += 5) {
+    const Scene scene = block_tilting_scene(setup, deg * kDeg);
+    const Problem problem = build_problem(scene);
+    EXPECT_EQ(problem.n_sliding, 1);
+    Solver solver(problem);
+    Action action = solver.make_action();
+    ASSERT_EQ(solver.solve(problem, action), Status::kSolved) << deg << " deg";
+    EXPECT_TRUE(hfvc::test::satisfies_guarantees(problem, action)) << deg << " deg";
+    EXPECT_EQ(action.n_av, 2) << deg << " deg";
+    // The hand relative to the face point under it: no normal motion, the slide along -t.
+    const Eigen::Matrix3d W_R_O = scene.objects[0].W_T_B.rotation();
+    const Eigen::Vector3d W_t = W_R_O.col(0), W_n = W_R_O.col(2);
+    const Eigen::Vector3d W_v_face =
+        setup.rate * Eigen::Vector3d::UnitY().cross(scene.robot.W_T_B.p - scene.goal[0].W_p_axis);
+    const Eigen::Vector3d W_v_rel = action.v_star.tail<3>() - W_v_face;
+    EXPECT_NEAR(W_v_rel.dot(W_n), 0, 1e-9) << deg << " deg";
+    EXPECT_NEAR(W_v_rel.dot(W_t), -setup.hand_sliding_speed, 1e-9) << deg << " deg";
   }
 }
 

@@ -87,8 +87,11 @@ std::string controller_yaml(const TrialSpec& spec, const cell::CellServerSetting
     << "limits: {workspace_min: [0.1, -0.3, -0.02], workspace_max: [0.7, 0.3, 0.5]"
     // Lock step runs the robot's clock as fast as the controller answers, so on a loaded
     // machine the sensor thread may fall a few robot cycles behind the EGM thread.
-    << (spec.realtime ? "" : ", max_wrench_age: 100") << "}\n"
-    << "realtime: {enabled: false}\n"
+    << (spec.realtime ? "" : ", max_wrench_age: 100")
+    << "}\n"
+    // For the same reason each lock-stepped cycle waits (up to 20 ms of wall time) for the
+    // wrench sample of its own interval.
+    << "realtime: {enabled: false" << (spec.realtime ? "" : ", wrench_wait_us: 20000") << "}\n"
     << "run: {log: " << (fs::path(spec.out_dir) / "controller.csv").string()
     << ", max_duration_s: " << spec.max_time_s << "}\n"
     << "task:\n  name: block-tilt\n  strategy: " << spec.strategy << "\n"

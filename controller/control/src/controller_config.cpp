@@ -218,6 +218,9 @@ ControllerConfig parse_controller_config(const std::string& yaml, const std::str
     int timeout_ms = static_cast<int>(c.executor.receive_timeout.count());
     r.get("receive_timeout_ms", timeout_ms);
     c.executor.receive_timeout = std::chrono::milliseconds(timeout_ms);
+    int wait_us = static_cast<int>(c.executor.wrench_wait.count());
+    r.get("wrench_wait_us", wait_us);
+    c.executor.wrench_wait = std::chrono::microseconds(wait_us);
     r.done();
   }
   {

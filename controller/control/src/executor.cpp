@@ -55,6 +55,8 @@ const char* to_string(StopCause c) noexcept {
 void ExecutorSettings::validate() const {
   if (receive_timeout.count() <= 0)
     throw std::invalid_argument("executor: receive_timeout must be > 0 ms");
+  if (wrench_wait.count() < 0 || wrench_wait >= receive_timeout)
+    throw std::invalid_argument("executor: wrench_wait must be in [0, receive_timeout)");
   if (late_budget_us <= 0) throw std::invalid_argument("executor: late_budget_us must be > 0");
   if (max_duration_s < 0) throw std::invalid_argument("executor: max_duration_s must be >= 0");
   if (finish_after_hold_cycles < 0)
@@ -114,6 +116,7 @@ void Executor::egm_loop() noexcept {
   int hold_cycles = 0;
   std::uint64_t cycle = 0;
   std::uint32_t tm_start = 0;
+  std::uint64_t last_wrench_sequence = 0;
   Eigen::Isometry3d W_T_start = Eigen::Isometry3d::Identity();
   LogRecord rec;
   while (!finish_.load(std::memory_order_relaxed)) {
@@ -131,10 +134,19 @@ void Executor::egm_loop() noexcept {
       if (stopping() && settings_.finish_after_hold_cycles > 0) break;  // robot gone: done
       continue;
     }
-    const Clock::time_point t0 = Clock::now();
     const RobotInput in = robot_input(msg);
     WrenchInput w;
-    if (wrench_ != nullptr) wrench_->read(in.W_T_tool.linear(), w);
+    if (wrench_ != nullptr) {
+      wrench_->read(in.W_T_tool.linear(), w);
+      const Clock::time_point deadline = Clock::now() + settings_.wrench_wait;
+      while (loop_.active() && w.ok && w.sequence == last_wrench_sequence &&
+             Clock::now() < deadline) {
+        std::this_thread::yield();
+        wrench_->read(in.W_T_tool.linear(), w);
+      }
+      last_wrench_sequence = w.sequence;
+    }
+    const Clock::time_point t0 = Clock::now();
     if (!loop_.active()) {
       if (loop_.activate(in, w) != ControlStatus::kOk) continue;  // not finite: wait
       W_T_start = in.W_T_tool;

@@ -74,6 +74,8 @@ void BlockTiltSettings::validate() const {
   require(final_normal_force_n > 0 && final_normal_force_n <= min_normal_force_n,
           "final_normal_force_n", final_normal_force_n, "must be in (0, min_normal_force_n] N");
   require(rate_rad_s > 0 && rate_rad_s <= 2, "rate_rad_s", rate_rad_s, "must be in (0, 2] rad/s");
+  require(start_ramp_s >= 0 && start_ramp_s <= 5, "start_ramp_s", start_ramp_s,
+          "must be in [0, 5] s");
   require(target_tilt_deg > 0 && target_tilt_deg <= 90, "target_tilt_deg", target_tilt_deg,
           "must be in (0, 90] deg");
   require(approach_speed_m_s > 0 && approach_speed_m_s <= 0.05, "approach_speed_m_s",
@@ -81,6 +83,14 @@ void BlockTiltSettings::validate() const {
   require(contact_force_n > 0 && contact_force_n < 20, "contact_force_n", contact_force_n,
           "must be in (0, 20) N");
   require(press_m >= 0 && press_m < 0.01, "press_m", press_m, "must be in [0, 0.01) m");
+  require(slide_start_deg > 0 && slide_start_deg <= 90, "slide_start_deg", slide_start_deg,
+          "must be in (0, 90] deg");
+  require(slide_speed_m_s > 0 && slide_speed_m_s <= 0.2, "slide_speed_m_s", slide_speed_m_s,
+          "must be in (0, 0.2] m/s");
+  require(slide_to_edge > 0 && slide_to_edge < 1, "slide_to_edge", slide_to_edge,
+          "must be in (0, 1) edge lengths");
+  require(slide_normal_force_n > 0 && slide_normal_force_n <= min_normal_force_n,
+          "slide_normal_force_n", slide_normal_force_n, "must be in (0, min_normal_force_n] N");
 }
 
 BlockTiltSettings block_tilt_settings(const control::TaskParameters& p) {
@@ -113,6 +123,8 @@ BlockTiltSettings block_tilt_settings(const control::TaskParameters& p) {
       s.final_normal_force_n = v;
     else if (key == "rate_rad_s")
       s.rate_rad_s = v;
+    else if (key == "start_ramp_s")
+      s.start_ramp_s = v;
     else if (key == "target_tilt_deg")
       s.target_tilt_deg = v;
     else if (key == "approach_speed_m_s")
@@ -121,6 +133,14 @@ BlockTiltSettings block_tilt_settings(const control::TaskParameters& p) {
       s.contact_force_n = v;
     else if (key == "press_m")
       s.press_m = v;
+    else if (key == "slide_start_deg")
+      s.slide_start_deg = v;
+    else if (key == "slide_speed_m_s")
+      s.slide_speed_m_s = v;
+    else if (key == "slide_to_edge")
+      s.slide_to_edge = v;
+    else if (key == "slide_normal_force_n")
+      s.slide_normal_force_n = v;
     else
       throw std::invalid_argument("task block-tilt: unknown key '" + key + "'");
   }
@@ -138,6 +158,15 @@ double estimate_tilt(const Eigen::Vector3d& W_p_pivot, const Eigen::Vector3d& W_
   return d;
 }
 
+double estimate_tilt_on_face(const Eigen::Vector3d& W_p_pivot, double O_h,
+                             const Eigen::Vector3d& W_p_finger) noexcept {
+  // The centre is r = -d t + h n with t = (cos, 0, -sin), n = (sin, 0, cos) and d >= 0, so its
+  // x-z direction angle is theta - atan2(d, h), with d^2 = |r|^2 - h^2.
+  const Eigen::Vector3d r = W_p_finger - W_p_pivot;
+  const double d = std::sqrt(std::max(r.x() * r.x() + r.z() * r.z() - O_h * O_h, 0.0));
+  return std::atan2(r.x(), r.z()) + std::atan2(d, O_h);
+}
+
 BlockTiltTask::BlockTiltTask(const BlockTiltSettings& settings) : settings_(settings) {
   settings_.validate();
   setup_.edge = settings_.edge_m;
@@ -150,7 +179,20 @@ BlockTiltTask::BlockTiltTask(const BlockTiltSettings& settings) : settings_(sett
   setup_.gravity_at_com = true;
 }
 
-Problem BlockTiltTask::problem_at(double tilt) {
+Problem BlockTiltTask::problem_at(double tilt, const Eigen::Vector3d& W_p) {
+  if (sliding_) {
+    // The finger centre on the face (d behind the pivot edge, O_h_ above it); the sliding speed
+    // ramps down over the last tenth of an edge before slide_to_edge, then creeps.
+    const Eigen::Vector3d r = W_p - settings_.W_p_pivot;
+    const double L = settings_.edge_m;
+    const double d = -(std::cos(tilt) * r.x() - std::sin(tilt) * r.z());
+    setup_.hand_point_over_edge = Eigen::Vector3d(-std::max(d, 0.0) / L, 0, O_h_ / L);
+    setup_.hand_sliding_speed =
+        settings_.slide_speed_m_s *
+        std::clamp((settings_.slide_to_edge * L - d) / (0.1 * L), 0.04, 1.0);
+    setup_.min_hand_normal_force = settings_.slide_normal_force_n;
+    return model::SceneModel(model::block_tilting_scene(setup_, tilt)).problem();
+  }
   // The push that lifts the centre of mass needs the finger's friction, and so a normal force,
   // only until the centre of mass is over the pivot (45 deg); after that the push along the top
   // face's normal turns horizontal and loads the table's friction. So the least normal force
@@ -184,7 +226,20 @@ control::TaskOutcome BlockTiltTask::plan(const control::TaskInput& input, Proble
     setup_.hand_point_over_edge = Eigen::Vector3d(std::clamp(x, -0.9, -0.02), 0,
                                                   1 + settings_.finger_radius_m / settings_.edge_m);
   }
-  const double tilt = estimate_tilt(settings_.W_p_pivot, W_p_touch_, W_p);
+  double tilt = 0;
+  if (sliding_) {
+    tilt = estimate_tilt_on_face(settings_.W_p_pivot, O_h_, W_p);
+  } else {
+    tilt = estimate_tilt(settings_.W_p_pivot, W_p_touch_, W_p);
+    if (settings_.strategy == TiltStrategy::kHybrid && tilt >= settings_.slide_start_deg * kDeg &&
+        tilt < settings_.target_tilt_deg * kDeg) {
+      // From here the finger slides: its height over the pivot edge along the face normal is
+      // what it was while sticking, and the tilt comes from the face's plane.
+      sliding_ = true;
+      const Eigen::Vector3d r = W_p - settings_.W_p_pivot;
+      O_h_ = std::sin(tilt) * r.x() + std::cos(tilt) * r.z();
+    }
+  }
   if (tilt >= settings_.target_tilt_deg * kDeg) return control::TaskOutcome::kFinished;
 
   if (settings_.strategy == TiltStrategy::kVelocity) {
@@ -200,7 +255,11 @@ control::TaskOutcome BlockTiltTask::plan(const control::TaskInput& input, Proble
     setpoint = velocity_setpoint(W_R_T, W_v);
     return control::TaskOutcome::kSetpoint;
   }
-  problem = problem_at(std::max(tilt, 0.0));
+  const double since_touch = input.time_s - t_touch_s_;
+  setup_.rate = settings_.start_ramp_s > 0 && since_touch < settings_.start_ramp_s
+                    ? settings_.rate_rad_s * std::max(since_touch, 0.0) / settings_.start_ramp_s
+                    : settings_.rate_rad_s;
+  problem = problem_at(std::max(tilt, 0.0), W_p);
   if (settings_.strategy == TiltStrategy::kForce) return plan_force(input, problem, setpoint);
   map = control::ActuationMap::world_linear(W_R_T);
   return control::TaskOutcome::kSolve;

@@ -32,6 +32,10 @@ struct BlockTiltingSetup {
   bool gravity_at_com = false;
   /// The hand's point on the cube, in units of L in the object frame.
   Eigen::Vector3d hand_point_over_edge = Eigen::Vector3d(-0.1, 0, 1);
+  /// 0: the hand sticks to the top face. > 0: the hand slides over the top face at this speed
+  /// [m/s] toward the far edge (O's -x), away from the pivot; the block then slides along O's +x
+  /// relative to the hand, and the hand's friction holds the block's rotation back.
+  double hand_sliding_speed = 0;
 };
 
 /// The block tilted by @p tilt [rad] about the world +y line through the pivot edge.
@@ -40,7 +44,10 @@ struct BlockTiltingSetup {
 /// z in [0, L] in O and tilts toward +x. q = [W_p_O; q_WO; W_p_H], v = [O's body twist; the hand's
 /// world velocity] (n_u = 6, n_a = 3). Contacts: the hand (sticking at O point hand_point, cone in
 /// O), then the table at O points (0, +-L/2, 0) (sticking, cones in the world). Goal: O's body
-/// twist of the rotation at `rate` about that line (eq. 28-29), the hand free.
+/// twist of the rotation at `rate` about that line (eq. 28-29), the hand free. With a
+/// `hand_sliding_speed` the hand contact slides (eq. 30's normal row and the friction equality)
+/// and a second goal row fixes the hand's world speed along the top face: the face's own speed
+/// there, `rate` times the hand point's height over the pivot edge, less the sliding speed.
 inline Scene block_tilting_scene(const BlockTiltingSetup& s, double tilt) {
   const double L = s.edge;
   Scene scene;
@@ -72,6 +79,10 @@ inline Scene block_tilting_scene(const BlockTiltingSetup& s, double tilt) {
   hand.cone_sides = s.cone_sides;
   hand.cone_start_angle = s.cone_start_angle;
   hand.min_normal_force = s.min_hand_normal_force;
+  if (s.hand_sliding_speed > 0) {
+    hand.mode = ContactMode::kSliding;
+    hand.sliding_direction = Eigen::Vector3d::UnitX();  // the block, relative to the hand
+  }
   scene.contacts.push_back(hand);
 
   SceneContact table;
@@ -91,7 +102,16 @@ inline Scene block_tilting_scene(const BlockTiltingSetup& s, double tilt) {
   goal.rate = s.rate;
   scene.goal.push_back(goal);
 
-  return rotate_scene(scene, goal.W_p_axis, goal.W_axis, tilt);
+  scene = rotate_scene(scene, goal.W_p_axis, goal.W_axis, tilt);
+  if (s.hand_sliding_speed > 0) {
+    SceneGoal slide;
+    slide.body = scene.robot.name;
+    slide.type = SceneGoal::Type::kPointVelocity;
+    slide.W_direction = scene.objects[0].W_T_B.rotation() * Eigen::Vector3d::UnitX();
+    slide.speed = s.rate * O_p_hand.z() - s.hand_sliding_speed;
+    scene.goal.push_back(slide);
+  }
+  return scene;
 }
 
 }  // namespace hfvc::model

@@ -28,6 +28,11 @@ struct ExecutorSettings {
   /// Wall time without a datagram after which the EGM server reports a silent robot (a
   /// kRobotSilent controlled stop) [ms]. Also the longest the EGM thread waits per receive.
   std::chrono::milliseconds receive_timeout{200};
+  /// Lock step on a simulated clock only: before a cycle uses the wrench, wait up to this long
+  /// (wall time) for a sample newer than the previous cycle's, so that a sensor thread the OS
+  /// left waiting does not hand a robot clock running faster than real time a stale wrench.
+  /// 0, for real robots: never wait (the robot-clock watchdog max_wrench_age decides).
+  std::chrono::microseconds wrench_wait{0};
   bool realtime = true;  ///< try SCHED_FIFO / mlockall / affinity on the EGM thread
   RtOptions rt;
   double late_budget_us = 1000;        ///< a cycle longer than this counts as late [us]

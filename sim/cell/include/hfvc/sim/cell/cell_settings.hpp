@@ -45,12 +45,15 @@ struct ClothSettings {
 /// a spring-damper (the compliance of arm, sensor and finger) whose anchor is the tool pose the
 /// robot's position loop reached; the finger's own weight is carried by the robot.
 struct FingerSettings {
-  double radius_m = 0.005;                            ///< [m]
-  double mass_kg = 0.1;                               ///< moving mass of the finger [kg]
-  double stiffness_n_per_m = 2.0e4;                   ///< arm + sensor + finger [N/m]
-  double damping_ratio = 1.0;                         ///< of that spring-damper [-]
-  double friction_cloth = 0.5;                        ///< Coulomb friction finger-cloth [-]
-  SoftContact contact{0.004, 1.0, 0.9, 0.99, 0.001};  ///< finger-block contact
+  double radius_m = 0.005;           ///< [m]
+  double mass_kg = 0.1;              ///< moving mass of the finger [kg]
+  double stiffness_n_per_m = 2.0e4;  ///< arm + sensor + finger [N/m]
+  double damping_ratio = 1.0;        ///< of that spring-damper [-]
+  double friction_cloth = 0.5;       ///< Coulomb friction finger-cloth [-]
+  /// finger-block contact: a rubber-like tip, soft at first touch (solimp 0.5); a harder one
+  /// (solref 0.004 s, solimp 0.9) chatters on and off every physics step while the finger
+  /// slides over the block, which no real contact does
+  SoftContact contact{0.01, 1.0, 0.5, 0.99, 0.001};
 };
 
 /// What the force/torque sensor sees besides the contact: the tool's weight and a bias (the noise
