@@ -11,6 +11,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
+constexpr double kSlideRampS = 0.25;  ///< the sliding speed's ramp up [s]
 
 double number(const std::string& key, const std::string& text) {
   std::size_t used = 0;
@@ -179,17 +180,20 @@ BlockTiltTask::BlockTiltTask(const BlockTiltSettings& settings) : settings_(sett
   setup_.gravity_at_com = true;
 }
 
-Problem BlockTiltTask::problem_at(double tilt, const Eigen::Vector3d& W_p) {
+Problem BlockTiltTask::problem_at(double tilt, const Eigen::Vector3d& W_p, double time_s) {
   if (sliding_) {
-    // The finger centre on the face (d behind the pivot edge, O_h_ above it); the sliding speed
-    // ramps down over the last tenth of an edge before slide_to_edge, then creeps.
+    // The finger centre on the face (d behind the pivot edge, O_h_ above it). The sliding speed
+    // ramps up over kSlideRampS after the slide began (the finger's motion along the face
+    // reverses there) and down over the last tenth of an edge before slide_to_edge; it never
+    // drops below a creep of 4 %.
     const Eigen::Vector3d r = W_p - settings_.W_p_pivot;
     const double L = settings_.edge_m;
     const double d = -(std::cos(tilt) * r.x() - std::sin(tilt) * r.z());
     setup_.hand_point_over_edge = Eigen::Vector3d(-std::max(d, 0.0) / L, 0, O_h_ / L);
+    const double ramp_up = (time_s - t_slide_s_) / kSlideRampS;
+    const double ramp_down = (settings_.slide_to_edge * L - d) / (0.1 * L);
     setup_.hand_sliding_speed =
-        settings_.slide_speed_m_s *
-        std::clamp((settings_.slide_to_edge * L - d) / (0.1 * L), 0.04, 1.0);
+        settings_.slide_speed_m_s * std::clamp(std::min(ramp_up, ramp_down), 0.04, 1.0);
     setup_.min_hand_normal_force = settings_.slide_normal_force_n;
     return model::SceneModel(model::block_tilting_scene(setup_, tilt)).problem();
   }
@@ -236,6 +240,7 @@ control::TaskOutcome BlockTiltTask::plan(const control::TaskInput& input, Proble
       // From here the finger slides: its height over the pivot edge along the face normal is
       // what it was while sticking, and the tilt comes from the face's plane.
       sliding_ = true;
+      t_slide_s_ = input.time_s;
       const Eigen::Vector3d r = W_p - settings_.W_p_pivot;
       O_h_ = std::sin(tilt) * r.x() + std::cos(tilt) * r.z();
     }
@@ -259,7 +264,7 @@ control::TaskOutcome BlockTiltTask::plan(const control::TaskInput& input, Proble
   setup_.rate = settings_.start_ramp_s > 0 && since_touch < settings_.start_ramp_s
                     ? settings_.rate_rad_s * std::max(since_touch, 0.0) / settings_.start_ramp_s
                     : settings_.rate_rad_s;
-  problem = problem_at(std::max(tilt, 0.0), W_p);
+  problem = problem_at(std::max(tilt, 0.0), W_p, input.time_s);
   if (settings_.strategy == TiltStrategy::kForce) return plan_force(input, problem, setpoint);
   map = control::ActuationMap::world_linear(W_R_T);
   return control::TaskOutcome::kSolve;

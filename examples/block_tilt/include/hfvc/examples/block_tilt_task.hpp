@@ -94,8 +94,9 @@ class BlockTiltTask final : public control::Task {
 
  private:
   /// The modeling layer's Problem at @p tilt [rad]: the hand point where the finger touched, or
-  /// while sliding the finger centre @p W_p [m] on the face, and the sliding speed there.
-  Problem problem_at(double tilt, const Eigen::Vector3d& W_p);
+  /// while sliding the finger centre @p W_p [m] on the face, and the sliding speed there at robot
+  /// time @p time_s [s].
+  Problem problem_at(double tilt, const Eigen::Vector3d& W_p, double time_s);
   control::TaskOutcome plan_force(const control::TaskInput& input, const Problem& problem,
                                   control::HybridSetpoint& setpoint);
 
@@ -106,7 +107,8 @@ class BlockTiltTask final : public control::Task {
   Eigen::Vector3d W_p_touch_ = Eigen::Vector3d::Zero();  ///< finger centre at first touch
   double t_touch_s_ = 0;                                 ///< robot time of the touch [s]
   bool sliding_ = false;
-  double O_h_ = 0;  ///< sliding: the finger centre's height over the pivot edge, along n [m]
+  double t_slide_s_ = 0;  ///< robot time the slide began [s]
+  double O_h_ = 0;        ///< sliding: the finger centre's height over the pivot edge, along n [m]
   std::unique_ptr<Solver> solver_;  ///< force baseline only
   Action action_, previous_;
   bool have_previous_ = false;
