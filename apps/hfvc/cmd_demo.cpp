@@ -42,6 +42,7 @@ struct DemoOptions {
   std::string out = "hfvc-demo-out";
   std::string controller;  ///< empty: next to this program
   bool realtime = false;
+  std::string sensor = "rdt";
   bool plot = true;
   double max_time_s = 12.0;
   // block-tilt
@@ -95,13 +96,15 @@ int run_block_tilt(const DemoOptions& o) {
     spec.world.hand_offset_m =
         1e-3 * Eigen::Vector3d(o.hand_offset_mm[0], o.hand_offset_mm[1], o.hand_offset_mm[2]);
   spec.realtime = o.realtime;
+  spec.sensor = o.sensor;
   spec.max_time_s = o.max_time_s;
   spec.out_dir = o.out;
   TrialResult r;
   try {
     spec.controller = controller_path(o);
-    std::printf("hfvc demo block-tilt: %s control, %s, output in %s\n", o.strategy.c_str(),
-                o.realtime ? "real time" : "lock step on the cell's clock", o.out.c_str());
+    std::printf("hfvc demo block-tilt: %s control, %s, %s sensor, output in %s\n",
+                o.strategy.c_str(), o.realtime ? "real time" : "lock step on the cell's clock",
+                o.sensor == "can" ? "CAN" : "RDT", o.out.c_str());
     r = demo::run_trial(spec, [](const demo::Progress& p) {
       std::fprintf(stderr, "\r t=%6.2f s  tilt=%6.2f deg  force=%6.2f N  slip=%5.2f mm  %s   ",
                    p.time_s, p.tilt_deg, p.normal_force_n, p.slip_mm,
@@ -178,6 +181,7 @@ int run_robustness(const DemoOptions& o) {
       spec.strategy = kStrategies[k % 3];
       spec.world = worlds[static_cast<std::size_t>(trial)];
       spec.realtime = o.realtime;
+      spec.sensor = o.sensor;
       spec.max_time_s = o.max_time_s;
       spec.controller = controller;
       char dir[32];
@@ -265,6 +269,9 @@ void add_common(CLI::App* cmd, DemoOptions& o) {
   cmd->add_option("--out", o.out, "output folder")->capture_default_str();
   cmd->add_option("--controller", o.controller, "hfvc_controller (default: next to hfvc)");
   cmd->add_flag("--realtime", o.realtime, "real time (default: lock step, faster than real time)");
+  cmd->add_option("--sensor", o.sensor, "rdt (Net F/T over UDP) or can (NETCANOEM over UDP CAN)")
+      ->check(CLI::IsMember({"rdt", "can"}))
+      ->capture_default_str();
   cmd->add_option("--max-time", o.max_time_s, "stop a run after this cell time [s] (a stall)")
       ->check(CLI::Range(1.0, 600.0))
       ->capture_default_str();

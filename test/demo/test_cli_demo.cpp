@@ -1,5 +1,6 @@
 // `hfvc demo block-tilt` as the real programs run it: the simulated cell (lock step on its own
-// clock) in hfvc, hfvc_controller spawned next to it, EGM, RWS and RDT on loopback. Each run is
+// clock) in hfvc, hfvc_controller spawned next to it, EGM, RWS and RDT (or NETCANOEM over UDP
+// CAN) on loopback. Each run is
 // judged by the demo from the cell's ground truth; these tests read its --summary JSON.
 #include <gtest/gtest.h>
 
@@ -18,6 +19,7 @@ using hfvc::test::run_command;
 struct DemoRun {
   int exit_code = -1;
   std::string summary, output;
+  std::string controller;  ///< hfvc_controller's own output (OUT/controller.txt)
 };
 
 DemoRun demo(const std::string& name, std::vector<std::string> args) {
@@ -31,7 +33,8 @@ DemoRun demo(const std::string& name, std::vector<std::string> args) {
                                    "--summary", summary};
   argv.insert(argv.end(), args.begin(), args.end());
   const hfvc::test::CommandResult r = run_command(argv, dir.string());
-  DemoRun run{r.exit_code, hfvc::test::read_whole_file(summary), r.out + r.err};
+  DemoRun run{r.exit_code, hfvc::test::read_whole_file(summary), r.out + r.err,
+              hfvc::test::read_whole_file((dir / "out" / "controller.txt").string())};
   if (!::testing::Test::HasFailure()) fs::remove_all(dir);
   return run;
 }
@@ -75,10 +78,22 @@ TEST(DemoBlockTilt, VelocityControlFailsOnABlockTenPercentLarger) {
   EXPECT_LT(number(r.summary, "final_angle_deg"), 85.0) << r.summary;
 }
 
+TEST(DemoBlockTilt, TheNetCanOemSensorPathReachesTheGoal) {
+  // The same run with the wrench read over NETCANOEM (UDP CAN at 1 Mbit/s) instead of RDT.
+  const DemoRun r = demo("can", {"--sensor", "can"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.controller.find("sensor: starting can-udp"), std::string::npos) << r.controller;
+  EXPECT_NE(r.summary.find("\"success\": true"), std::string::npos) << r.summary;
+  EXPECT_GE(number(r.summary, "final_angle_deg"), 85.0) << r.summary;
+}
+
 TEST(DemoBlockTilt, BadOptionsAreUsageErrors) {
   const DemoRun r = demo("bad", {"--strategy", "admittance"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("strategy"), std::string::npos) << r.output;
+  const DemoRun s = demo("bad_sensor", {"--sensor", "serial"});
+  EXPECT_EQ(s.exit_code, 2);
+  EXPECT_NE(s.output.find("sensor"), std::string::npos) << s.output;
 }
 
 }  // namespace

@@ -67,15 +67,16 @@ std::string yaml_list(const double* v, int n) {
 /// The controller's configuration: the shipped examples/config/block_tilt.yaml with the cell's
 /// loopback ports, the sensor compensation of the cell's tool and the trial's strategy.
 std::string controller_yaml(const TrialSpec& spec, const cell::CellServerSettings& cs,
-                            std::uint16_t egm_port, std::uint16_t rws_port, std::uint16_t rdt_port,
-                            const Eigen::Vector3d& W_p_pivot) {
+                            std::uint16_t egm_port, std::uint16_t rws_port,
+                            std::uint16_t sensor_port, const Eigen::Vector3d& W_p_pivot) {
   const cell::SensorSettings& tool = cell::CellSettings{}.sensor;  // the nominal tool and bias
   const double gravity[3] = {0, 0, -tool.tool_mass_kg * kGravity};
   std::ostringstream y;
   y.precision(9);
   y << "robot: {address: 127.0.0.1, bind_address: 127.0.0.1, egm_port: " << egm_port
     << ", rws_port: " << rws_port << "}\n"
-    << "sensor:\n  type: rdt\n  host: 127.0.0.1\n  port: " << rdt_port << "\n"
+    << "sensor:\n  type: " << (spec.sensor == "can" ? "can-udp" : "rdt")
+    << "\n  host: 127.0.0.1\n  port: " << sensor_port << "\n"
     << "  counts_per_force: " << cs.rdt.counts_per_force << "\n"
     << "  counts_per_torque: " << cs.rdt.counts_per_torque << "\n"
     << "  tool:\n"
@@ -265,7 +266,11 @@ TrialResult run_trial(const TrialSpec& spec, const std::function<void(const Prog
   cs.world.sensor.S_w_bias += w.bias_error;
   cs.rdt.noise.force_sigma = w.force_sigma_n;
   cs.rdt.noise.seed = w.seed;
-  cs.serve_can = false;
+  cs.serve_can = spec.sensor == "can";
+  cs.can.noise = cs.rdt.noise;
+  cs.can.bit_rate = 1e6;  // 0.28 ms per sample: the 1 kHz the loop is designed for needs >= 500k
+  cs.can.counts_per_force = static_cast<std::uint32_t>(cs.rdt.counts_per_force);
+  cs.can.counts_per_torque = static_cast<std::uint32_t>(cs.rdt.counts_per_torque);
   cs.truth_csv_path = (fs::path(spec.out_dir) / "truth.csv").string();
   // The model: the nominal block where it should be; the finger starts above the model's hand
   // point (0.1 L inside the pivot edge), off by the trial's hand error.
@@ -286,11 +291,12 @@ TrialResult run_trial(const TrialSpec& spec, const std::function<void(const Prog
     cell::Cell c(cs);
     const std::string config_path = (fs::path(spec.out_dir) / "controller.yaml").string();
     std::ofstream(config_path) << controller_yaml(
-        spec, c.settings(), cs.egm.sensor_port, c.robot().rws().port(), c.rdt().port(), W_p_pivot);
+        spec, c.settings(), cs.egm.sensor_port, c.robot().rws().port(),
+        spec.sensor == "can" ? c.can()->port() : c.rdt().port(), W_p_pivot);
     const std::string output = (fs::path(spec.out_dir) / "controller.txt").string();
     const pid_t pid = spawn(spec.controller, {"--config", config_path}, output);
     int status = 0;
-    bool primed = spec.realtime;
+    bool primed = spec.realtime || spec.sensor == "can";  // a CAN request is answered at once
     for (;;) {
       // Lock step: the sensor emulator emits only as robot cycles run, and those start with the
       // EGM session, after the controller's sensor has started. Its start needs one record: the
