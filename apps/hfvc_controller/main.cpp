@@ -20,6 +20,8 @@
 #include "hfvc/ati/udp_can_transport.hpp"
 #include "hfvc/control/controller_config.hpp"
 #include "hfvc/control/session.hpp"
+#include "hfvc/robot/irb120_urdf.hpp"
+#include "hfvc/robot/robot_model.hpp"
 #ifdef HFVC_HAVE_BLOCK_TILT
 #include "hfvc/examples/block_tilt_task.hpp"
 #endif
@@ -92,6 +94,22 @@ int run(const hc::ControllerConfig& config) {
     wrench.emplace(*sensor, hfvc::ati::ToolCompensation(config.sensor.tool));
   }
   hc::ExecutorSettings exec = config.executor;
+  if (config.check_joints) {  // set-up: urdfdom parses the model, the loop checks plain limits
+    const hfvc::robot::RobotModel model = config.urdf_path.empty()
+                                              ? hfvc::robot::parse_urdf(hfvc::robot::irb120_urdf())
+                                              : hfvc::robot::load_urdf_file(config.urdf_path);
+    hc::SafetyLimits& lim = exec.loop.limits;
+    lim.n_joints = hfvc::robot::kNumJoints;
+    for (int i = 0; i < lim.n_joints; ++i) {
+      lim.joint_lower[i] = model.joints[i].lower;
+      lim.joint_upper[i] = model.joints[i].upper;
+    }
+    lim.validate();
+    char margin[32];
+    std::snprintf(margin, sizeof margin, "%.3g", lim.joint_margin);
+    say("robot model: " + (config.urdf_path.empty() ? "IRB120 (built in)" : config.urdf_path) +
+        ", joints kept " + margin + " rad inside their limits");
+  }
   if (config.use_rws) exec.finish_after_hold_cycles = 0;  // RWS ends the session, then finish()
   hc::Executor executor(exec, egm, wrench ? &*wrench : nullptr, *task);
 

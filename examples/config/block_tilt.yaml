@@ -8,6 +8,7 @@ robot:
   bind_address: 0.0.0.0
   egm_port: 6510           # the UdpUc device's remote port
   rws_port: 80
+  urdf: ""                 # "" = the IRB120 URDF built in (examples/models/irb120.urdf)
 sensor:
   type: rdt                # Net F/T over UDP (or can-udp)
   host: 192.168.1.1

@@ -6,6 +6,8 @@ robot:
   bind_address: 0.0.0.0       # local address of the EGM UDP server
   egm_port: 6510              # UdpUc device "remote port" on the robot controller
   rws_port: 80
+  urdf: ""                    # the robot's URDF (urdfdom); "" = the IRB120 URDF built into the program
+  check_joints: true          # stop when an EGM feedback joint comes within joint_margin of its limit
 rws:
   enabled: true               # false = --no-rws: start the RAPID program by hand
   user: Default User          # HFVC_RWS_USER overrides
@@ -52,6 +54,7 @@ limits:                       # the safety pipeline (always on)
   workspace_max: [0.58, 0.58, 0.8]    # (the authors': [0.5, 0.5, 0.5])
   max_feedback_gap: 3         # robot cycles between two EgmRobot datagrams
   max_wrench_age: 5           # robot cycles without a new wrench sample
+  joint_margin: 0.02          # rad kept from each URDF joint limit
 realtime:
   enabled: true               # SCHED_FIFO + mlockall + affinity on the EGM thread, if permitted
   priority: 80

@@ -18,5 +18,6 @@ target_link_options(test_control_tsan PRIVATE -fsanitize=thread)
 
 # The executor and supervisor against engineer abb's robot emulator (loopback, lock step).
 if(TARGET hfvc::sim_abb)
-  hfvc_add_gtest(test_control_executor SOURCES test_executor.cpp LIBS hfvc::control hfvc::sim_abb)
+  hfvc_add_gtest(test_control_executor SOURCES test_executor.cpp
+    LIBS hfvc::control hfvc::sim_abb hfvc::robot)
 endif()

@@ -64,4 +64,22 @@ TEST(ControllerConfig, OverridesAndErrors) {
   EXPECT_NE(error_of("control: {inertia: [1, 1, 1, 0, 1, 1]}").find("inertia"), std::string::npos);
   EXPECT_NE(error_of("robot: [1, 2").find("not valid YAML"), std::string::npos);
   EXPECT_NE(error_of("limits: {max_wrench_age: 0}").find("max_wrench_age"), std::string::npos);
+  EXPECT_NE(error_of("limits: {joint_margin: -0.1}").find("joint_margin"), std::string::npos);
+  EXPECT_NE(error_of("realtime: {wrench_wait_us: 500000}").find("wrench_wait"),
+            std::string::npos);  // not below receive_timeout_ms
+}
+
+TEST(ControllerConfig, RobotModelJointLimitsAndTheLockStepWait) {
+  const hc::ControllerConfig d = hc::parse_controller_config("", "empty.yaml");
+  EXPECT_TRUE(d.check_joints);
+  EXPECT_TRUE(d.urdf_path.empty());  // the built-in IRB120 URDF
+  EXPECT_EQ(d.executor.wrench_wait.count(), 0);
+  const hc::ControllerConfig c = hc::parse_controller_config(
+      "robot: {urdf: /opt/cell/irb120.urdf, check_joints: false}\n"
+      "limits: {joint_margin: 0.05}\nrealtime: {wrench_wait_us: 20000}\n",
+      "test.yaml");
+  EXPECT_EQ(c.urdf_path, "/opt/cell/irb120.urdf");
+  EXPECT_FALSE(c.check_joints);
+  EXPECT_NEAR(c.executor.loop.limits.joint_margin, 0.05, 1e-15);
+  EXPECT_EQ(c.executor.wrench_wait.count(), 20000);
 }

@@ -11,6 +11,8 @@
 #include <thread>
 
 #include "hfvc/control/session.hpp"
+#include "hfvc/robot/irb120_urdf.hpp"
+#include "hfvc/robot/robot_model.hpp"
 #include "hfvc/sim/abb/robot_emulator.hpp"
 
 namespace hc = hfvc::control;
@@ -72,8 +74,13 @@ class WallPlant final : public sim::Plant {
         break;
     }
   }
-  sim::PlantFeedback feedback() const override { return inner_.feedback(); }
+  sim::PlantFeedback feedback() const override {
+    sim::PlantFeedback fb = inner_.feedback();
+    fb.joints_rad = std::array<double, 6>{joint1_rad.load(), 0, 0, 0, 0, 0};
+    return fb;
+  }
   std::atomic<SensorMode> mode{SensorMode::kNormal};
+  std::atomic<double> joint1_rad{0.0};  ///< the joints it reports: joint 1 this, the others 0
 
  private:
   sim::FirstOrderPlant inner_;
@@ -256,11 +263,21 @@ TEST(Executor, EachFaultLeadsToItsReaction) {
       {"wrench spike", true,
        [](Rig& rig, sim::EgmEmulator&) { rig.plant->mode = SensorMode::kSpike; },
        hc::Trip::kWrenchLimit},
+      {"joint 1 at its URDF limit", false,
+       [](Rig& rig, sim::EgmEmulator&) { rig.plant->joint1_rad = 165 * 3.14159265358979 / 180; },
+       hc::Trip::kJointLimit},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
     Rig rig(c.sensor, kStartZ - 0.05);                              // wall far below: free space
     rig.settings.receive_timeout = std::chrono::milliseconds(300);  // > 10 stalled cycles
+    const hfvc::robot::RobotModel irb120 = hfvc::robot::parse_urdf(hfvc::robot::irb120_urdf());
+    hc::SafetyLimits& lim = rig.settings.loop.limits;  // as hfvc_controller sets them up
+    lim.n_joints = 6;
+    for (int i = 0; i < 6; ++i) {
+      lim.joint_lower[i] = irb120.joints[i].lower;
+      lim.joint_upper[i] = irb120.joints[i].upper;
+    }
     hc::HoldTask hold;
     PushTask push(1.0);
     hc::Task& task = c.sensor ? static_cast<hc::Task&>(push) : hold;

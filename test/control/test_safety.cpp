@@ -1,6 +1,7 @@
 // Each safety stage on its own.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 
 #include "hfvc/control/safety.hpp"
@@ -120,6 +121,28 @@ TEST(Safety, ForceRateLimiterSlewsPerToolAxis) {
   limiter.limit(I, I, 1, a, lim, 0.004);
   EXPECT_NEAR(a(0), 9.6, 1e-12);
   EXPECT_NEAR(a(1), 0.0, 1e-12);
+}
+
+TEST(Safety, JointStageStopsWithinTheMarginOfALimit) {
+  hc::SafetyLimits lim;
+  const double q_ok[6] = {0, 0, 0, 0, 0, 0};
+  EXPECT_EQ(hc::check_joints(q_ok, 6, lim), hc::Trip::kNone);  // n_joints 0: no check
+  lim.n_joints = 6;
+  lim.joint_lower.fill(-1.0);
+  lim.joint_upper.fill(2.0);
+  lim.joint_margin = 0.1;
+  EXPECT_EQ(hc::check_joints(q_ok, 6, lim), hc::Trip::kNone);
+  for (const double bad : {-0.95, 1.95, 3.0, std::nan("")}) {
+    double q[6] = {0, 0, 0, 0, 0, 0};
+    q[4] = bad;
+    EXPECT_EQ(hc::check_joints(q, 6, lim), hc::Trip::kJointLimit) << bad;
+    EXPECT_EQ(hc::check_joints(q, 0, lim), hc::Trip::kNone) << "pose-only feedback";
+  }
+  double edge[6] = {-0.9, 1.9, 0, 0, 0, 0};  // exactly at the margins: still inside
+  EXPECT_EQ(hc::check_joints(edge, 6, lim), hc::Trip::kNone);
+  EXPECT_EQ(hc::reaction_of(hc::Trip::kJointLimit), hc::Reaction::kControlledStop);
+  lim.joint_upper[2] = -0.85;  // lower + 2 margins is not below upper
+  EXPECT_THROW(lim.validate(), std::invalid_argument);
 }
 
 TEST(Safety, EveryTripHasAReactionAndAReason) {

@@ -71,6 +71,7 @@ const StepResult& ControlLoop::step(const RobotInput& robot, const WrenchInput& 
   }
   if (pose_ok && !inside_workspace(robot.W_T_tool.translation(), lim))
     note(Trip::kWorkspaceFeedback);
+  note(check_joints(robot.q.data(), robot.n_q, lim));
   latch(result_.trip, pose_ok ? robot.W_T_tool : W_T_safe_);
   if (stopped()) {
     result_.status = ControlStatus::kSafetyStop;

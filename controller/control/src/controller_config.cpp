@@ -120,6 +120,8 @@ ControllerConfig parse_controller_config(const std::string& yaml, const std::str
     int egm_port = c.egm_port, rws_port = c.rws.port;
     r.get("egm_port", egm_port);
     r.get("rws_port", rws_port);
+    r.get("urdf", c.urdf_path);
+    r.get("check_joints", c.check_joints);
     if (egm_port < 0 || egm_port > 65535) fail(origin, "robot.egm_port", "must be in 0..65535");
     if (rws_port < 1 || rws_port > 65535) fail(origin, "robot.rws_port", "must be in 1..65535");
     c.egm_port = static_cast<std::uint16_t>(egm_port);
@@ -206,6 +208,7 @@ ControllerConfig parse_controller_config(const std::string& yaml, const std::str
     l.get_vec<3>("workspace_max", s.workspace_max);
     l.get("max_feedback_gap", s.max_feedback_gap);
     l.get("max_wrench_age", s.max_wrench_age);
+    l.get("joint_margin", s.joint_margin);
     l.done();
   }
   {

@@ -1,5 +1,6 @@
 #include "hfvc/control/executor.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -21,6 +22,8 @@ RobotInput robot_input(const abb::EgmRobotMessage& m) noexcept {
   RobotInput in;
   in.tm_ms = m.tm_ms;
   in.session_ok = abb::accepts_guidance(m);
+  in.n_q = static_cast<int>(std::min<std::size_t>(m.joints.count, kMaxCheckedJoints));
+  for (int i = 0; i < in.n_q; ++i) in.q[i] = m.joints.rad[i];
   if (m.wobj_T_tool) {
     in.W_T_tool.translation() = m.wobj_T_tool->position_m;
     in.W_T_tool.linear() = m.wobj_T_tool->orientation.normalized().toRotationMatrix();

@@ -32,6 +32,22 @@ void SafetyLimits::validate() const {
   require(max_feedback_gap >= 1, "max_feedback_gap must be >= 1 [robot cycles]");
   require(max_wrench_age >= 1, "max_wrench_age must be >= 1 [robot cycles]");
   require(positive(cycle_ms), "cycle_ms must be > 0 [ms]");
+  require(n_joints >= 0 && n_joints <= kMaxCheckedJoints, "n_joints must be in 0..6");
+  require(joint_margin >= 0 && std::isfinite(joint_margin), "joint_margin must be >= 0 [rad]");
+  for (int i = 0; i < n_joints; ++i)
+    require(std::isfinite(joint_lower[i]) && std::isfinite(joint_upper[i]) &&
+                joint_lower[i] + 2 * joint_margin < joint_upper[i],
+            "joint limits must be finite, with lower + 2 joint_margin < upper [rad]");
+}
+
+Trip check_joints(const double* q, int n_q, const SafetyLimits& limits) noexcept {
+  if (limits.n_joints == 0 || n_q < limits.n_joints) return Trip::kNone;
+  for (int i = 0; i < limits.n_joints; ++i) {
+    if (!(q[i] >= limits.joint_lower[i] + limits.joint_margin &&
+          q[i] <= limits.joint_upper[i] - limits.joint_margin))
+      return Trip::kJointLimit;  // also a NaN
+  }
+  return Trip::kNone;
 }
 
 void truncate_toward(const Eigen::Isometry3d& from, Eigen::Isometry3d& to, double max_distance,

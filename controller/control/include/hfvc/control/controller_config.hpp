@@ -34,6 +34,10 @@ struct ControllerConfig {
   std::string robot_address = "192.168.125.1";  ///< the IRC5's address: the only EGM source
   std::string bind_address = "0.0.0.0";         ///< local address of the EGM server
   std::uint16_t egm_port = 6510;
+  /// The robot's URDF, whose joint limits the loop checks against the EGM joint feedback
+  /// (limits.joint_margin); empty: the IRB120 URDF built into the program.
+  std::string urdf_path;
+  bool check_joints = true;  ///< false: no joint-limit stage (a robot that sends no joints)
   bool use_rws = true;
   abb::RwsSettings rws;  ///< host follows robot_address unless rws.host is set in the file
   SensorConfig sensor;

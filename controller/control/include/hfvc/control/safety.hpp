@@ -5,11 +5,15 @@
 /// (safety_pipeline.hpp) chains them. Nothing here allocates, blocks or throws after set-up.
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 #include "hfvc/control/se3.hpp"
 
 namespace hfvc::control {
+
+/// The most arm joints the joint-limit stage checks (the IRB120's six).
+inline constexpr int kMaxCheckedJoints = 6;
 
 /// What the loop does about a trip. Ordered by severity.
 enum class Reaction : std::uint8_t {
@@ -38,8 +42,9 @@ enum class Trip : std::uint8_t {
   kSensorFault,        ///< the force sensor reports an error status
   kSessionEnded,       ///< motors off, or MCI / RAPID not running
   kRobotSilent,        ///< no EgmRobot datagram within the receive timeout
+  kJointLimit,         ///< a measured joint within joint_margin of its (URDF) position limit
 };
-inline constexpr int kTripCount = 15;
+inline constexpr int kTripCount = 16;
 
 /// The documented reaction to @p trip.
 constexpr Reaction reaction_of(Trip trip) noexcept {
@@ -63,6 +68,7 @@ constexpr Reaction reaction_of(Trip trip) noexcept {
     case Trip::kSensorFault:
     case Trip::kSessionEnded:
     case Trip::kRobotSilent:
+    case Trip::kJointLimit:
       return Reaction::kControlledStop;
   }
   return Reaction::kAbort;
@@ -101,6 +107,8 @@ constexpr const char* reason_of(Trip trip) noexcept {
       return "EGM session ended: motors off or MCI/RAPID not running (stop)";
     case Trip::kRobotSilent:
       return "no EGM datagram from the robot within the timeout (stop)";
+    case Trip::kJointLimit:
+      return "measured joint position within joint_margin of its limit (stop)";
   }
   return "unknown trip";
 }
@@ -139,10 +147,20 @@ struct SafetyLimits {
   int max_feedback_gap = 3;  ///< robot cycles between two accepted EgmRobot (1 = none missed)
   int max_wrench_age = 5;    ///< robot cycles without a new wrench sample
   double cycle_ms = 4.0;     ///< the robot's cycle on its own clock (EGM header tm) [ms]
+  /// Position limits of the arm's joints in the EGM feedback, joint 1 first [rad]: the program
+  /// fills them from the robot's URDF. n_joints 0: no joint check.
+  int n_joints = 0;
+  std::array<double, kMaxCheckedJoints> joint_lower{}, joint_upper{};
+  double joint_margin = 0.02;  ///< a measured joint closer than this to a limit stops [rad]
 
   /// @throws std::invalid_argument naming the first bad limit.
   void validate() const;
 };
+
+/// Stage: the measured joints @p q (@p n_q of them, rad) against the joint limits.
+/// @return kJointLimit when a checked joint is not finite or within joint_margin of a limit;
+/// kNone also when the feedback has fewer joints than are checked (pose-only feedback).
+Trip check_joints(const double* q, int n_q, const SafetyLimits& limits) noexcept;
 
 /// Moves @p to toward @p from so that it is at most @p max_distance [m] and @p max_angle [rad]
 /// away (slerp on the shorter arc). Sets the flags of what was truncated. Real-time safe.
