@@ -180,6 +180,21 @@ BlockTiltTask::BlockTiltTask(const BlockTiltSettings& settings) : settings_(sett
   setup_.gravity_at_com = true;
 }
 
+double BlockTiltTask::tilt_at(const Eigen::Vector3d& W_p, double time_s) {
+  if (sliding_) return estimate_tilt_on_face(settings_.W_p_pivot, O_h_, W_p);
+  const double tilt = estimate_tilt(settings_.W_p_pivot, W_p_touch_, W_p);
+  if (settings_.strategy == TiltStrategy::kHybrid && tilt >= settings_.slide_start_deg * kDeg &&
+      tilt < settings_.target_tilt_deg * kDeg) {
+    // From here the finger slides: its height over the pivot edge along the face normal is what
+    // it was while sticking, and the tilt comes from the face's plane.
+    sliding_ = true;
+    t_slide_s_ = time_s;
+    const Eigen::Vector3d r = W_p - settings_.W_p_pivot;
+    O_h_ = std::sin(tilt) * r.x() + std::cos(tilt) * r.z();
+  }
+  return tilt;
+}
+
 Problem BlockTiltTask::problem_at(double tilt, const Eigen::Vector3d& W_p, double time_s) {
   if (sliding_) {
     // The finger centre on the face (d behind the pivot edge, O_h_ above it). The sliding speed
@@ -230,21 +245,7 @@ control::TaskOutcome BlockTiltTask::plan(const control::TaskInput& input, Proble
     setup_.hand_point_over_edge = Eigen::Vector3d(std::clamp(x, -0.9, -0.02), 0,
                                                   1 + settings_.finger_radius_m / settings_.edge_m);
   }
-  double tilt = 0;
-  if (sliding_) {
-    tilt = estimate_tilt_on_face(settings_.W_p_pivot, O_h_, W_p);
-  } else {
-    tilt = estimate_tilt(settings_.W_p_pivot, W_p_touch_, W_p);
-    if (settings_.strategy == TiltStrategy::kHybrid && tilt >= settings_.slide_start_deg * kDeg &&
-        tilt < settings_.target_tilt_deg * kDeg) {
-      // From here the finger slides: its height over the pivot edge along the face normal is
-      // what it was while sticking, and the tilt comes from the face's plane.
-      sliding_ = true;
-      t_slide_s_ = input.time_s;
-      const Eigen::Vector3d r = W_p - settings_.W_p_pivot;
-      O_h_ = std::sin(tilt) * r.x() + std::cos(tilt) * r.z();
-    }
-  }
+  const double tilt = tilt_at(W_p, input.time_s);
   if (tilt >= settings_.target_tilt_deg * kDeg) return control::TaskOutcome::kFinished;
 
   if (settings_.strategy == TiltStrategy::kVelocity) {

@@ -93,6 +93,9 @@ class BlockTiltTask final : public control::Task {
                             control::ActuationMap& map, control::HybridSetpoint& setpoint) override;
 
  private:
+  /// The tilt estimate [rad] with the finger centre at @p W_p [m] at robot time @p time_s [s];
+  /// the hybrid plan switches to sliding here when the estimate passes slide_start_deg.
+  double tilt_at(const Eigen::Vector3d& W_p, double time_s);
   /// The modeling layer's Problem at @p tilt [rad]: the hand point where the finger touched, or
   /// while sliding the finger centre @p W_p [m] on the face, and the sliding speed there at robot
   /// time @p time_s [s].
