@@ -38,7 +38,7 @@ task:
   pivot_y_m: 0.0
   pivot_z_m: 0.002         # table top plus 2 mm of cloth
   finger_radius_m: 0.005
-  min_normal_force_n: 10   # least finger normal force the plan keeps at 0 deg, falling
+  min_normal_force_n: 12   # least finger normal force the plan keeps at 0 deg, falling
   final_normal_force_n: 1.5 # linearly to this at 45 deg (then the block's weight tips it on)
   rate_rad_s: 0.4          # planned tilting speed
   start_ramp_s: 0.5        # hybrid, force: the speed ramps up from 0 over this long after the touch

@@ -36,7 +36,7 @@ struct BlockTiltSettings {
   double mu_finger = 0.8;                         ///< assumed friction block-finger [-]
   Eigen::Vector3d W_p_pivot{0.3875, 0.0, 0.002};  ///< modeled pivot-edge midpoint [m]
   double finger_radius_m = 0.005;     ///< finger sphere radius: tool centre to contact point [m]
-  double min_normal_force_n = 10.0;   ///< least finger normal force the plan keeps [N], ...
+  double min_normal_force_n = 12.0;   ///< least finger normal force the plan keeps [N], ...
   double final_normal_force_n = 1.5;  ///< ... falling linearly to this at 45 deg [N]
   double rate_rad_s = 0.4;            ///< planned tilting speed [rad/s]
   /// Hybrid and force: the planned speed ramps up from 0 over this long after the touch [s], so
