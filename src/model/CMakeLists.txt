@@ -1,8 +1,10 @@
-# hfvc::model_io: scene files (docs/model.md). JSON stays inside the .cpp.
+# hfvc::model_io: scene files (docs/model.md), JSON or YAML; both parsers stay inside the .cpp.
 find_package(nlohmann_json 3.11 REQUIRED)
+find_package(yaml-cpp REQUIRED)
 add_library(hfvc_model_io scene_file.cpp)
 add_library(hfvc::model_io ALIAS hfvc_model_io)
-target_link_libraries(hfvc_model_io PUBLIC hfvc::hfvc PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(hfvc_model_io PUBLIC hfvc::hfvc
+                                     PRIVATE nlohmann_json::nlohmann_json yaml-cpp)
 set_target_properties(hfvc_model_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
 hfvc_set_warnings(hfvc_model_io)
-hfvc_install_component(hfvc_model_io model_io DEPENDS "nlohmann_json 3.11")
+hfvc_install_component(hfvc_model_io model_io DEPENDS "nlohmann_json 3.11" "yaml-cpp")

@@ -1,5 +1,7 @@
 #include "hfvc/model/scene_file.hpp"
 
+#include <yaml-cpp/yaml.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -251,15 +253,47 @@ Eigen::VectorXd read_force_bound(Reader& r, const std::string& key, double none)
   return v;
 }
 
-}  // namespace
-
-Scene parse_scene(std::string_view json_text) {
-  json root;
-  try {
-    root = json::parse(json_text.begin(), json_text.end());
-  } catch (const json::parse_error& e) {
-    fail(std::string("not JSON: ") + e.what());
+/// The JSON value of a YAML node. A plain scalar is null (~, null, empty), a boolean (true,
+/// false), a number when all of it reads as a finite one, and a string otherwise; a quoted scalar
+/// is always a string, so "10" stays the text it was written as.
+json json_of(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Null:
+    case YAML::NodeType::Undefined:
+      return nullptr;
+    case YAML::NodeType::Sequence: {
+      json a = json::array();
+      for (const YAML::Node& item : node) a.push_back(json_of(item));
+      return a;
+    }
+    case YAML::NodeType::Map: {
+      json o = json::object();
+      for (const auto& kv : node) {
+        const std::string key = kv.first.as<std::string>();
+        if (o.contains(key)) fail(key + ": given twice");
+        o[key] = json_of(kv.second);
+      }
+      return o;
+    }
+    case YAML::NodeType::Scalar:
+      break;
   }
+  const std::string& text = node.Scalar();
+  if (node.Tag() == "!") return text;  // quoted
+  if (text == "~" || text == "null" || text == "Null" || text == "NULL") return nullptr;
+  if (text == "true" || text == "True" || text == "TRUE") return true;
+  if (text == "false" || text == "False" || text == "FALSE") return false;
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (!text.empty() && end == text.c_str() + text.size() && std::isfinite(value)) {
+    const bool integral = text.find_first_of(".eE") == std::string::npos;
+    if (integral && std::abs(value) < 9.0e15) return static_cast<std::int64_t>(value);
+    return value;
+  }
+  return text;
+}
+
+Scene scene_of(const json& root) {
   Reader r(root, "");
   const std::string format = r.string("format", "");
   if (format != kSceneFormat)
@@ -298,13 +332,44 @@ Scene parse_scene(std::string_view json_text) {
   return scene;
 }
 
+bool has_yaml_extension(const std::string& path) {
+  const std::size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos || path.find('/', dot) != std::string::npos) return false;
+  std::string ext = path.substr(dot + 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  return ext == "yaml" || ext == "yml";
+}
+
+}  // namespace
+
+Scene parse_scene(std::string_view json_text) {
+  json root;
+  try {
+    root = json::parse(json_text.begin(), json_text.end());
+  } catch (const json::parse_error& e) {
+    fail(std::string("not JSON: ") + e.what());
+  }
+  return scene_of(root);
+}
+
+Scene parse_scene_yaml(std::string_view yaml_text) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(std::string(yaml_text));
+  } catch (const YAML::Exception& e) {
+    fail(std::string("not YAML: ") + e.what());
+  }
+  return scene_of(json_of(root));
+}
+
 Scene read_scene_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) fail("cannot read " + path + ": " + std::strerror(errno));
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) fail("cannot read " + path + ": read error");
-  return parse_scene(text.str());
+  return has_yaml_extension(path) ? parse_scene_yaml(text.str()) : parse_scene(text.str());
 }
 
 }  // namespace hfvc::model

@@ -32,6 +32,42 @@ TEST(SceneFile, ShippedBlockSceneIsTheBuilderWithGravityAtTheCentre) {
                       build_problem(block_tilting_scene(com, 0.0)));
 }
 
+TEST(SceneFile, YamlSceneIsTheJsonScene) {
+  expect_same_problem(build_problem(read_scene_file(kScenes + "block_tilting_com.yaml")),
+                      build_problem(read_scene_file(kScenes + "block_tilting_com.json")));
+}
+
+TEST(SceneFile, YamlScalarsAndErrors) {
+  const auto yaml_error = [](const std::string& text) {
+    try {
+      parse_scene_yaml(text);
+    } catch (const SceneFileError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string head = "format: hfvc-scene-1\nrobot: {name: hand}\n";
+  const std::string box = "objects: [{name: box}]\n";
+  // A plain 0.8 is a number, a quoted one a string.
+  const Scene s = parse_scene_yaml(head + box +
+                                   "contacts: [{body: box, points: [[0, 0, 0]], normal: [0, 0, 1],"
+                                   " mu: 0.8, cone_sides: 4}]\ngoal: []\n");
+  ASSERT_EQ(s.contacts.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.contacts[0].mu, 0.8);
+  EXPECT_EQ(s.contacts[0].cone_sides, 4);
+  EXPECT_EQ(yaml_error(head + box +
+                       "contacts: [{body: box, points: [[0, 0, 0]], normal: [0, 0, 1],"
+                       " mu: \"0.8\"}]\ngoal: []\n")
+                .find("contacts[0].mu: expected a number, got \"0.8\""),
+            0u);
+  EXPECT_EQ(yaml_error("format: [hfvc").find("not YAML: "), 0u);
+  EXPECT_EQ(yaml_error(head + "contacts: []\ngoal: []\ncolour: 1\n").find("scene: unknown key"),
+            0u);
+  EXPECT_EQ(yaml_error(head + "objects: [{name: box, name: crate}]\ncontacts: []\ngoal: []\n")
+                .find("name: given twice"),
+            0u);
+}
+
 TEST(SceneFile, ReadsEveryKey) {
   const Scene s = parse_scene(R"({
     "format": "hfvc-scene-1", "name": "all", "gravity": [0, 0, -10],

@@ -1,5 +1,5 @@
 /// @file
-/// @brief Scene files (format "hfvc-scene-1", JSON; docs/model.md): JSON text ->
+/// @brief Scene files (format "hfvc-scene-1", JSON or YAML; docs/model.md): text ->
 /// hfvc::model::Scene. Compiled in hfvc::model_io (src/model/); set-up only: allocates and throws.
 #pragma once
 
@@ -26,8 +26,14 @@ class SceneFileError : public std::runtime_error {
 /// @throws SceneFileError naming the key and what is wrong ("not JSON: ..." for bad syntax).
 Scene parse_scene(std::string_view json_text);
 
-/// Reads and parses the scene file at @p path.
-/// @throws SceneFileError "cannot read PATH: reason", or as parse_scene().
+/// Parses a scene from YAML text: the same keys and values as the JSON form (a plain scalar that
+/// reads as a number is one, true/false are booleans, a quoted scalar is a string).
+/// @throws SceneFileError as parse_scene() ("not YAML: ..." for bad syntax, naming the line).
+Scene parse_scene_yaml(std::string_view yaml_text);
+
+/// Reads and parses the scene file at @p path: YAML when its name ends in .yaml or .yml, JSON
+/// otherwise.
+/// @throws SceneFileError "cannot read PATH: reason", or as parse_scene() / parse_scene_yaml().
 Scene read_scene_file(const std::string& path);
 
 }  // namespace hfvc::model
