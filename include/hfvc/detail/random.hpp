@@ -36,6 +36,10 @@ class Random {
   }
 
   /// Two draws uniform on [-1, 1) with 32 bits of resolution each, from one 64-bit output.
+  /// Inlined by force: it is the innermost call of Algorithm 1's sampling loop.
+#if defined(__GNUC__)
+  __attribute__((always_inline))
+#endif
   void symmetric_pair(double& a, double& b) noexcept {
     const std::uint64_t x = next();
     a = static_cast<double>(static_cast<std::uint32_t>(x >> 32)) * 0x1.0p-31 - 1.0;
