@@ -75,7 +75,7 @@ std::string controller_yaml(const TrialSpec& spec, const cell::CellServerSetting
   y.precision(9);
   y << "robot: {address: 127.0.0.1, bind_address: 127.0.0.1, egm_port: " << egm_port
     << ", rws_port: " << rws_port << "}\n"
-    << "sensor:\n  type: " << (spec.sensor == "can" ? "can-udp" : "rdt")
+    << "sensor:\n  type: " << (cs.serve_can ? "can-udp" : "rdt")
     << "\n  host: 127.0.0.1\n  port: " << sensor_port << "\n"
     << "  counts_per_force: " << cs.rdt.counts_per_force << "\n"
     << "  counts_per_torque: " << cs.rdt.counts_per_torque << "\n"
@@ -292,11 +292,11 @@ TrialResult run_trial(const TrialSpec& spec, const std::function<void(const Prog
     const std::string config_path = (fs::path(spec.out_dir) / "controller.yaml").string();
     std::ofstream(config_path) << controller_yaml(
         spec, c.settings(), cs.egm.sensor_port, c.robot().rws().port(),
-        spec.sensor == "can" ? c.can()->port() : c.rdt().port(), W_p_pivot);
+        cs.serve_can ? c.can()->port() : c.rdt().port(), W_p_pivot);
     const std::string output = (fs::path(spec.out_dir) / "controller.txt").string();
     const pid_t pid = spawn(spec.controller, {"--config", config_path}, output);
     int status = 0;
-    bool primed = spec.realtime || spec.sensor == "can";  // a CAN request is answered at once
+    bool primed = spec.realtime || cs.serve_can;  // a CAN request is answered at once
     for (;;) {
       // Lock step: the sensor emulator emits only as robot cycles run, and those start with the
       // EGM session, after the controller's sensor has started. Its start needs one record: the
